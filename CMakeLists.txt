@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(softgrasp VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Grasp analysis with deformable fingers")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SOFTGRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SOFTGRASP_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(SOFTGRASP_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(Qhull REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+
+# Warnings for our own targets only.
+add_library(softgrasp_warnings INTERFACE)
+target_compile_options(softgrasp_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${SOFTGRASP_WERROR}>:-Werror>)
+
+add_subdirectory(src/softgrasp)
+add_subdirectory(apps/softgrasp)
+
+if(SOFTGRASP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()
+if(SOFTGRASP_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,3 @@
+target_sources(softgrasp PRIVATE
+  tet_mesh.cpp
+  mesh_readers.cpp)

@@ -1,0 +1,1 @@
+target_sources(softgrasp PRIVATE polytope_depth.cpp)

@@ -1,0 +1,300 @@
+#include "softgrasp/geometry/polytope_depth.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+
+#include <Eigen/QR>
+
+#include "softgrasp/core/error.hpp"
+
+namespace softgrasp {
+namespace {
+
+// A simplicial hull in D dimensions grown by beneath-beyond insertion. Facet j's neighbour
+// neighbor[k] shares every vertex of j except vertex[k].
+template <int D>
+class ExpandingHull {
+ public:
+  using Vec = Eigen::Matrix<double, D, 1>;
+
+  struct Facet {
+    std::array<int, D> vertex{};
+    std::array<int, D> neighbor{};
+    Vec normal = Vec::Zero();
+    double offset = 0.0;
+    bool alive = true;
+  };
+
+  explicit ExpandingHull(double visibility_tolerance) : eps_(visibility_tolerance) {}
+
+  // Picks D+1 affinely independent candidates greedily (largest distance from the affine hull
+  // of those already chosen). Returns the affine rank found; builds the simplex when it is D.
+  int build_simplex(const std::vector<Vec>& candidates, double rank_tolerance) {
+    if (candidates.empty()) return -1;
+    std::vector<int> chosen{0};
+    // Farthest point from the first one.
+    std::vector<Vec> basis;
+    const Vec origin = candidates[0];
+    for (int k = 0; k < D; ++k) {
+      double best = rank_tolerance;
+      int best_index = -1;
+      for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+        Vec r = candidates[i] - origin;
+        for (const Vec& b : basis) r -= b.dot(r) * b;
+        const double norm = r.norm();
+        if (norm > best) {
+          best = norm;
+          best_index = i;
+        }
+      }
+      if (best_index < 0) return k;
+      Vec r = candidates[best_index] - origin;
+      for (const Vec& b : basis) r -= b.dot(r) * b;
+      basis.push_back(r.normalized());
+      chosen.push_back(best_index);
+    }
+    for (int i : chosen) points_.push_back(candidates[i]);
+    interior_ = Vec::Zero();
+    for (const Vec& p : points_) interior_ += p;
+    interior_ /= static_cast<double>(D + 1);
+    // Facet f omits simplex vertex f; across its k-th vertex lies the facet omitting that one.
+    for (int f = 0; f <= D; ++f) {
+      Facet facet;
+      int slot = 0;
+      for (int v = 0; v <= D; ++v) {
+        if (v == f) continue;
+        facet.vertex[slot] = v;
+        facet.neighbor[slot] = v;
+        ++slot;
+      }
+      set_plane(facet);
+      facets_.push_back(facet);
+      heap_.emplace(facet.offset, f);
+    }
+    return D;
+  }
+
+  // Inserts p if some facet sees it (general position search over all facets).
+  bool insert_anywhere(const Vec& p) {
+    double best = eps_;
+    int start = -1;
+    for (int f = 0; f < static_cast<int>(facets_.size()); ++f) {
+      if (!facets_[f].alive) continue;
+      const double d = facets_[f].normal.dot(p) - facets_[f].offset;
+      if (d > best) {
+        best = d;
+        start = f;
+      }
+    }
+    if (start < 0) return true;  // inside or on the hull: nothing to do
+    return insert_from(p, start);
+  }
+
+  // Inserts p, which facet `start` sees. Returns false (hull unchanged) when the horizon is
+  // not a closed ridge cycle, which only happens through round-off.
+  bool insert_from(const Vec& p, int start) {
+    const int pid = static_cast<int>(points_.size());
+    std::vector<int> visible{start};
+    std::vector<std::pair<int, int>> horizon;  // (visible facet, slot of the ridge's opposite)
+    state_.resize(facets_.size(), 0);
+    state_[start] = 1;
+    std::vector<int> touched{start};
+    for (size_t i = 0; i < visible.size(); ++i) {
+      const int f = visible[i];
+      for (int k = 0; k < D; ++k) {
+        const int g = facets_[f].neighbor[k];
+        if (state_[g] == 0) {
+          touched.push_back(g);
+          const double d = facets_[g].normal.dot(p) - facets_[g].offset;
+          state_[g] = d > eps_ ? 1 : 2;
+          if (state_[g] == 1) visible.push_back(g);
+        }
+        if (state_[g] == 2) horizon.emplace_back(f, k);
+      }
+    }
+    for (int f : touched) state_[f] = 0;
+
+    // New facets: each horizon ridge joined to p (p in the last slot).
+    const int first_new = static_cast<int>(facets_.size());
+    std::vector<Facet> created(horizon.size());
+    struct Link {
+      std::array<int, D - 2> key;
+      int facet;
+      int slot;
+    };
+    std::vector<Link> links;
+    links.reserve(horizon.size() * (D - 1));
+    for (size_t h = 0; h < horizon.size(); ++h) {
+      const auto [f, k] = horizon[h];
+      Facet& nf = created[h];
+      int slot = 0;
+      for (int j = 0; j < D; ++j) {
+        if (j == k) continue;
+        nf.vertex[slot++] = facets_[f].vertex[j];
+      }
+      nf.vertex[D - 1] = pid;
+      nf.neighbor[D - 1] = facets_[f].neighbor[k];
+      for (int m = 0; m < D - 1; ++m) {
+        Link link{};
+        int q = 0;
+        for (int j = 0; j < D - 1; ++j) {
+          if (j != m) link.key[q++] = nf.vertex[j];
+        }
+        std::sort(link.key.begin(), link.key.end());
+        link.facet = first_new + static_cast<int>(h);
+        link.slot = m;
+        links.push_back(link);
+      }
+    }
+    std::sort(links.begin(), links.end(), [](const Link& a, const Link& b) {
+      return a.key != b.key ? a.key < b.key : a.facet < b.facet;
+    });
+    // Every sub-ridge must be shared by exactly two new facets.
+    if (links.size() % 2 != 0) return false;
+    for (size_t i = 0; i < links.size(); i += 2) {
+      if (links[i].key != links[i + 1].key) return false;
+      if (i + 2 < links.size() && links[i + 2].key == links[i].key) return false;
+    }
+    // Commit: points, facets, adjacency.
+    points_.push_back(p);
+    for (size_t i = 0; i < links.size(); i += 2) {
+      created[links[i].facet - first_new].neighbor[links[i].slot] = links[i + 1].facet;
+      created[links[i + 1].facet - first_new].neighbor[links[i + 1].slot] = links[i].facet;
+    }
+    for (size_t h = 0; h < horizon.size(); ++h) {
+      const auto [f, k] = horizon[h];
+      Facet& outer = facets_[facets_[f].neighbor[k]];
+      for (int j = 0; j < D; ++j) {
+        if (outer.neighbor[j] == f) outer.neighbor[j] = first_new + static_cast<int>(h);
+      }
+    }
+    for (int f : visible) facets_[f].alive = false;
+    for (size_t h = 0; h < created.size(); ++h) {
+      set_plane(created[h]);
+      facets_.push_back(created[h]);
+      heap_.emplace(created[h].offset, first_new + static_cast<int>(h));
+    }
+    live_ += static_cast<int>(created.size()) - static_cast<int>(visible.size());
+    return true;
+  }
+
+  // The live facet nearest the origin (least offset), or -1.
+  int nearest_facet() {
+    while (!heap_.empty()) {
+      const int f = heap_.top().second;
+      if (facets_[f].alive) return f;
+      heap_.pop();
+    }
+    return -1;
+  }
+
+  const Facet& facet(int f) const { return facets_[f]; }
+  int vertex_count() const { return static_cast<int>(points_.size()); }
+  int facet_count() const { return live_ + D + 1; }
+
+ private:
+  void set_plane(Facet& facet) const {
+    Eigen::Matrix<double, D, D - 1> edges;
+    const Vec& v0 = points_[facet.vertex[0]];
+    for (int k = 1; k < D; ++k) edges.col(k - 1) = points_[facet.vertex[k]] - v0;
+    const Eigen::HouseholderQR<Eigen::Matrix<double, D, D - 1>> qr(edges);
+    Vec n = qr.householderQ() * Vec::Unit(D - 1);
+    double offset = n.dot(v0);
+    if (n.dot(interior_) > offset) {
+      n = -n;
+      offset = -offset;
+    }
+    facet.normal = n;
+    facet.offset = offset;
+  }
+
+  double eps_;
+  std::vector<Vec> points_;
+  std::vector<Facet> facets_;
+  std::vector<char> state_;
+  Vec interior_ = Vec::Zero();
+  int live_ = 0;
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap_;
+};
+
+}  // namespace
+
+template <int D>
+PolytopeDepth<D> compute_polytope_depth(const SupportFunction<D>& support,
+                                        const std::vector<Eigen::Matrix<double, D, 1>>& seeds,
+                                        const DepthOptions& options) {
+  using Vec = Eigen::Matrix<double, D, 1>;
+  PolytopeDepth<D> result;
+
+  // Support points along ±e_k come first: they span the set whenever anything does.
+  std::vector<Vec> candidates;
+  double scale = 0.0;
+  for (int k = 0; k < 2 * D; ++k) {
+    Vec u = Vec::Zero();
+    u[k / 2] = (k % 2 == 0) ? 1.0 : -1.0;
+    Vec point;
+    support(u, point);
+    candidates.push_back(point);
+  }
+  candidates.insert(candidates.end(), seeds.begin(), seeds.end());
+  for (const Vec& c : candidates) scale = std::max(scale, c.norm());
+  if (!(scale > 0.0)) scale = 1.0;
+  result.tolerance = options.relative_tolerance * scale;
+
+  ExpandingHull<D> hull(1e-12 * scale);
+  const int rank = hull.build_simplex(candidates, 1e-9 * scale);
+  if (rank < D) {
+    result.status = DepthStatus::kNotFullDimensional;
+    result.rank = std::max(rank, 0);
+    return result;
+  }
+  // Grow by the axis support points only (the seeds served to find a simplex): inserting every
+  // seed would build the whole hull, which the iteration below avoids.
+  for (int k = 0; k < 2 * D; ++k) {
+    if (!hull.insert_anywhere(candidates[k])) break;
+  }
+
+  result.upper_bound = std::numeric_limits<double>::infinity();
+  for (int iteration = 0;; ++iteration) {
+    const int f = hull.nearest_facet();
+    SOFTGRASP_CHECK(f >= 0, "a full-dimensional hull has facets");
+    const auto& facet = hull.facet(f);
+    Vec point;
+    const double h = support(facet.normal, point);
+    result.iterations = iteration;
+    result.depth = facet.offset;
+    result.direction = facet.normal;
+    result.vertices = hull.vertex_count();
+    result.facets = hull.facet_count();
+    if (h < result.upper_bound) result.upper_bound = h;
+    // Supporting facet (exact), or a direction in which the set does not reach past the
+    // origin (the origin is not interior: no need to go on).
+    if (h - facet.offset <= result.tolerance || h <= result.tolerance) {
+      if (h <= result.tolerance) result.depth = std::min(facet.offset, h);
+      result.status = DepthStatus::kConverged;
+      return result;
+    }
+    if (iteration >= options.max_iterations) {
+      result.status = DepthStatus::kIterationLimit;
+      return result;
+    }
+    if (!hull.insert_from(point, f)) {
+      result.status = DepthStatus::kNumericalFailure;
+      return result;
+    }
+  }
+}
+
+template PolytopeDepth<3> compute_polytope_depth<3>(const SupportFunction<3>&,
+                                                    const std::vector<Eigen::Matrix<double, 3, 1>>&,
+                                                    const DepthOptions&);
+template PolytopeDepth<6> compute_polytope_depth<6>(const SupportFunction<6>&,
+                                                    const std::vector<Eigen::Matrix<double, 6, 1>>&,
+                                                    const DepthOptions&);
+
+}  // namespace softgrasp

@@ -1,0 +1,10 @@
+softgrasp_add_test(test_cli quality_command_test.cpp)
+target_link_libraries(test_cli PRIVATE softgrasp_cli)
+# The real executable, end to end.
+add_test(NAME cli.version COMMAND softgrasp_app --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "softgrasp [0-9]+\\.[0-9]+")
+add_test(NAME cli.example_cube COMMAND softgrasp_app quality --json
+         ${PROJECT_SOURCE_DIR}/examples/cube_two_soft_fingers.json)
+set_tests_properties(cli.example_cube PROPERTIES PASS_REGULAR_EXPRESSION "\"epsilon_l1\": 0\\.046")
+add_test(NAME cli.bad_mu COMMAND softgrasp_app quality ${PROJECT_SOURCE_DIR}/tests/cli/data/bad_mu.json)
+set_tests_properties(cli.bad_mu PROPERTIES WILL_FAIL TRUE)

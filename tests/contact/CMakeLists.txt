@@ -1,0 +1,1 @@
+softgrasp_add_test(test_contact contact_frame_test.cpp friction_cone_test.cpp soft_finger_test.cpp contact_test.cpp)

@@ -1,0 +1,1 @@
+softgrasp_add_test(test_core error_test.cpp)

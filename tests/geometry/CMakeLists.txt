@@ -1,0 +1,1 @@
+softgrasp_add_test(test_geometry polytope_depth_test.cpp)

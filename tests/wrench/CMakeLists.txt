@@ -1,0 +1,1 @@
+softgrasp_add_test(test_wrench contact_wrench_set_test.cpp grasp_wrench_space_test.cpp grasp_matrix_test.cpp grasp_quality_test.cpp)
