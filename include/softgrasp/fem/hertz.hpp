@@ -11,7 +11,7 @@ struct HertzContact {
   double approach = 0.0;        ///< δ = a²/R (m), for a half-space (no finite-body compliance).
   double peak_pressure = 0.0;   ///< p0 = 3F/(2πa²) (Pa); p(r) = p0 √(1 − r²/a²).
   double max_torque_per_mu = 0.0;  ///< τ_max/μ = (3π/16) F a (N·m), full sliding about the centre.
-  double e_z = 0.0;             ///< e_z = τ_max/(μF) = 3πa/16 (m), paper eq. 3 convention.
+  double e_z = 0.0;                ///< e_z = τ_max/(μF) = 3πa/16 (m), paper eq. 3 convention.
 };
 
 /// Hertz sphere-on-plane quantities. 1/R = 1/R1 + 1/R2 for two curved bodies.

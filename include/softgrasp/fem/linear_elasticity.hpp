@@ -41,7 +41,8 @@ Eigen::Matrix<double, 12, 12> tet_stiffness(const Eigen::Matrix<double, 4, 3>& x
 /// Global stiffness K (3N×3N, N/m, symmetric positive semi-definite; its null space holds the
 /// six rigid motions), eq. 9's K for linear elasticity. Fixed nodes are not eliminated.
 /// @throws InvalidInput if the material is invalid.
-Eigen::SparseMatrix<double> assemble_stiffness(const TetMesh& mesh, const ElasticMaterial& material);
+Eigen::SparseMatrix<double> assemble_stiffness(const TetMesh& mesh,
+                                               const ElasticMaterial& material);
 
 /// Per-tet Cauchy stress (Pa) of the displacement u (#N×3, m) under small strain, as Voigt rows
 /// [σxx σyy σzz σyz σxz σxy].

@@ -21,8 +21,8 @@ namespace softgrasp::fem {
 /// the object toward the finger: m = −n of REFERENCES §1. It need not be unit length (it is
 /// normalised). The plane advances toward the finger along m by the approach δ.
 struct RigidPlane {
-  Vec3 point = Vec3::Zero();       ///< a point of the plane at zero approach (m)
-  Vec3 normal = Vec3::UnitZ();     ///< outward normal m (from the object toward the finger)
+  Vec3 point = Vec3::Zero();    ///< a point of the plane at zero approach (m)
+  Vec3 normal = Vec3::UnitZ();  ///< outward normal m (from the object toward the finger)
 };
 
 /// Why a solve stopped. Anything but kConverged means the numbers must not be used.
@@ -47,40 +47,41 @@ struct PlaneContactOptions {
 /// stated). The plane frame has origin at the pressure centre, axes (t1, t2) built from
 /// n = −m by the canonical rule of REFERENCES §1.
 struct ContactPatch {
-  std::vector<int> nodes;         ///< nodes in contact (λ > 0, g = 0), sorted
-  std::vector<int> hull_nodes;    ///< nodes of the convex boundary, counter-clockwise in (t1, t2)
-  PointMatrix hull_world;         ///< their deformed positions (m), one per row
-  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> hull_plane;  ///< (t1, t2) coordinates (m)
+  std::vector<int> nodes;       ///< nodes in contact (λ > 0, g = 0), sorted
+  std::vector<int> hull_nodes;  ///< nodes of the convex boundary, counter-clockwise in (t1, t2)
+  PointMatrix hull_world;       ///< their deformed positions (m), one per row
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>
+      hull_plane;                       ///< (t1, t2) coordinates (m)
   Vec3 pressure_center = Vec3::Zero();  ///< COP = Σλ_i r_i / Σλ_i on the plane (m)
-  Vec3 tangent1 = Vec3::UnitX();  ///< t1 of the plane frame
-  Vec3 tangent2 = Vec3::UnitY();  ///< t2 of the plane frame
-  double normal_force = 0.0;      ///< Σλ_i (N)
+  Vec3 tangent1 = Vec3::UnitX();        ///< t1 of the plane frame
+  Vec3 tangent2 = Vec3::UnitY();        ///< t2 of the plane frame
+  double normal_force = 0.0;            ///< Σλ_i (N)
   /// Area (m²) of the region where the interpolated contact indicator φ = k g − λ is negative on
   /// the deformed surface, projected on the plane (the patch edge located inside elements).
   double area = 0.0;
-  double contact_radius = 0.0;    ///< √(area/π) (m)
-  double peak_pressure = 0.0;     ///< max_i λ_i / A_i, A_i the lumped projected area (Pa); noisy
-  double max_torque = 0.0;        ///< τ_max = μ Σλ_i |r_i − COP| (N·m), full sliding about the COP
-  double e_z = 0.0;               ///< τ_max / (μ F) (m), paper eq. 3; 0 when μ = 0
+  double contact_radius = 0.0;  ///< √(area/π) (m)
+  double peak_pressure = 0.0;   ///< max_i λ_i / A_i, A_i the lumped projected area (Pa); noisy
+  double max_torque = 0.0;  ///< τ_max = μ Σλ_i |r_i − COP| (N·m), full sliding about the COP
+  double e_z = 0.0;         ///< τ_max / (μ F) (m), paper eq. 3; 0 when μ = 0
   double torsional_friction = 0.0;  ///< τ_max / F = μ e_z (m), MuJoCo's μ_tor
 };
 
 /// Result of a plane contact solve, returned by value.
 struct PlaneContactResult {
   SolveStatus status = SolveStatus::kMaxIterations;
-  int iterations = 0;             ///< active set iterations
+  int iterations = 0;  ///< active set iterations
   /// Complementarity residual max_i |min(λ_i / F, g_i / δ)| (dimensionless, 0 when exact).
   double residual = 0.0;
   /// Equilibrium residual ‖K u − f‖ / ‖f‖ over the free DoFs.
   double equilibrium_residual = 0.0;
-  double approach = 0.0;          ///< δ, the plane's advance along m (m)
-  PointMatrix displacement;       ///< u (#N×3, m)
-  Eigen::VectorXd traction;       ///< λ_i (N) per node, 0 off the contact
-  Eigen::VectorXd gap;            ///< g_i = m·(X_i + u_i − point) − δ (m) per node
-  std::vector<char> in_contact;   ///< per node: 1 when in the final active set
-  ContactPatch patch;             ///< valid when status is kConverged
-  int linear_solves = 0;          ///< right-hand sides solved with the factorization
-  double solve_seconds = 0.0;     ///< wall time of this solve (s), factorization excluded
+  double approach = 0.0;         ///< δ, the plane's advance along m (m)
+  PointMatrix displacement;      ///< u (#N×3, m)
+  Eigen::VectorXd traction;      ///< λ_i (N) per node, 0 off the contact
+  Eigen::VectorXd gap;           ///< g_i = m·(X_i + u_i − point) − δ (m) per node
+  std::vector<char> in_contact;  ///< per node: 1 when in the final active set
+  ContactPatch patch;            ///< valid when status is kConverged
+  int linear_solves = 0;         ///< right-hand sides solved with the factorization
+  double solve_seconds = 0.0;    ///< wall time of this solve (s), factorization excluded
 };
 
 /// Linear elastic fingertip held at its fixed nodes, pressed on rigid planes. Owns the mesh, the

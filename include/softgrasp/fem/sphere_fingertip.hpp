@@ -15,8 +15,10 @@ struct SphereFingertipOptions {
   /// Expected contact radius a (m), in (0, R]: sets the element size at the pole. Use a Hertz
   /// estimate (hertz_sphere_on_plane) for the largest force to be applied.
   double contact_radius = 0.001;
-  /// Longest tet edge in the contact zone is ≤ a / elements_across_contact (≥ 1).
-  double elements_across_contact = 10.0;
+  /// Longest tet edge in the contact zone is ≤ a / elements_across_contact (in [1, 200]). The
+  /// surface triangles are smaller than the longest tet edge: the default 7 gives about 11 surface
+  /// edges across a (mean edge length), the ≥ 10 that 3 % radius checks need (REFERENCES §4).
+  double elements_across_contact = 7.0;
   /// The contact zone is the ball of radius fine_zone_factor·a about the pole (≥ 1).
   double fine_zone_factor = 1.3;
   /// Outside the contact zone the target edge grows by `growth` per metre of distance (> 0).

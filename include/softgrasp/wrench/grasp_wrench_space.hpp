@@ -85,7 +85,7 @@ EpsilonResult compute_epsilon_brute_force(const GraspWrenchSpace& gws,
 struct VolumeOptions {
   /// Largest point set handed to one Qhull run; above it the L∞ volume is reported as
   /// intractable (null with the reason) instead of running for minutes.
-  std::int64_t max_hull_points = 20'000;
+  std::int64_t max_hull_points = 1000;
 };
 
 struct VolumeResult {

@@ -1,3 +1,24 @@
 target_sources(softgrasp PRIVATE
+  hertz.cpp
+  linear_elasticity.cpp
+  mesh_readers.cpp
+  plane_contact.cpp
+  sphere_fingertip.cpp
   tet_mesh.cpp
-  mesh_readers.cpp)
+  vtu_writer.cpp)
+
+# CHOLMOD (SuiteSparse, Debian libsuitesparse-dev) through Eigen's CholmodSupport; Debian's
+# SuiteSparse 5 ships no CMake config, so find it by hand. Without it the FEM falls back to
+# Eigen's SimplicialLDLT (about 15x slower, REFERENCES §4).
+find_path(SOFTGRASP_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(SOFTGRASP_CHOLMOD_LIBRARY cholmod)
+find_library(SOFTGRASP_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY AND SOFTGRASP_SUITESPARSECONFIG_LIBRARY)
+  message(STATUS "softgrasp FEM: CHOLMOD found (${SOFTGRASP_CHOLMOD_LIBRARY})")
+  target_compile_definitions(softgrasp PRIVATE SOFTGRASP_HAVE_CHOLMOD=1)
+  target_include_directories(softgrasp SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(softgrasp PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
+                        ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
+else()
+  message(STATUS "softgrasp FEM: CHOLMOD not found, using Eigen's SimplicialLDLT")
+endif()

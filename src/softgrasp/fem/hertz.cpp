@@ -24,9 +24,10 @@ HertzContact hertz_sphere_on_plane(double radius, double youngs_modulus, double 
   const double e_star = material.plane_strain_modulus();
   h.contact_radius = std::cbrt(3.0 * force * radius / (4.0 * e_star));
   h.approach = h.contact_radius * h.contact_radius / radius;
-  h.peak_pressure = h.contact_radius > 0.0
-                        ? 3.0 * force / (2.0 * std::numbers::pi * h.contact_radius * h.contact_radius)
-                        : 0.0;
+  h.peak_pressure =
+      h.contact_radius > 0.0
+          ? 3.0 * force / (2.0 * std::numbers::pi * h.contact_radius * h.contact_radius)
+          : 0.0;
   h.e_z = 3.0 * std::numbers::pi * h.contact_radius / 16.0;
   h.max_torque_per_mu = h.e_z * force;
   return h;

@@ -24,9 +24,10 @@ double ElasticMaterial::plane_strain_modulus() const {
 
 void validate(const ElasticMaterial& material, const std::string& where) {
   if (!std::isfinite(material.youngs_modulus) || !(material.youngs_modulus > 0.0)) {
-    throw InvalidInput(fmt::format("{}/youngs_modulus: must be > 0 (Pa), got {}; soft rubber is "
-                                   "about 0.8e6 Pa",
-                                   where, material.youngs_modulus));
+    throw InvalidInput(
+        fmt::format("{}/youngs_modulus: must be > 0 (Pa), got {}; soft rubber is "
+                    "about 0.8e6 Pa",
+                    where, material.youngs_modulus));
   }
   if (!std::isfinite(material.poissons_ratio) || !(material.poissons_ratio > -1.0) ||
       !(material.poissons_ratio < 0.5)) {
@@ -62,9 +63,9 @@ Eigen::Matrix<double, 12, 12> tet_stiffness(const Eigen::Matrix<double, 4, 3>& x
   Eigen::Matrix<double, 12, 12> K;
   for (int a = 0; a < 4; ++a) {
     for (int b = 0; b < 4; ++b) {
-      const Eigen::Matrix3d block =
-          lambda * g.row(a).transpose() * g.row(b) + mu * g.row(b).transpose() * g.row(a) +
-          mu * g.row(a).dot(g.row(b)) * Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d block = lambda * g.row(a).transpose() * g.row(b) +
+                                    mu * g.row(b).transpose() * g.row(a) +
+                                    mu * g.row(a).dot(g.row(b)) * Eigen::Matrix3d::Identity();
       K.block<3, 3>(3 * a, 3 * b) = volume * block;
     }
   }
@@ -116,8 +117,7 @@ Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> tet_stresses(
     const Eigen::Matrix3d eps = 0.5 * (grad_u + grad_u.transpose());
     const Eigen::Matrix3d sigma =
         lambda * eps.trace() * Eigen::Matrix3d::Identity() + 2.0 * mu * eps;
-    stress.row(t) << sigma(0, 0), sigma(1, 1), sigma(2, 2), sigma(1, 2), sigma(0, 2),
-        sigma(0, 1);
+    stress.row(t) << sigma(0, 0), sigma(1, 1), sigma(2, 2), sigma(1, 2), sigma(0, 2), sigma(0, 1);
   }
   return stress;
 }

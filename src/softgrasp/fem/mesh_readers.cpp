@@ -22,8 +22,8 @@ class LineReader {
   LineReader(std::string path, char comment) : path_(std::move(path)), comment_(comment) {
     in_.open(path_);
     if (!in_) {
-      throw InvalidInput(fmt::format("{}: cannot open the file for reading; check the path",
-                                     path_));
+      throw InvalidInput(
+          fmt::format("{}: cannot open the file for reading; check the path", path_));
     }
   }
 
@@ -56,8 +56,8 @@ class LineReader {
   }
 
   [[noreturn]] void fail(const std::string& what, const std::string& hint) const {
-    throw InvalidInput(fmt::format("{}:{}: {}{}", path_, line_, what,
-                                   hint.empty() ? std::string() : "; " + hint));
+    throw InvalidInput(
+        fmt::format("{}:{}: {}{}", path_, line_, what, hint.empty() ? std::string() : "; " + hint));
   }
 
   std::size_t size() const { return tokens_.size(); }
@@ -137,9 +137,9 @@ long pack_physical(long dim, long tag) { return dim * (1L << 24) + tag; }
 // no tet), checks orientation and volume with the file line, then lets TetMesh validate the rest.
 TaggedTetMesh build_mesh(const std::string& path,
                          const std::vector<std::pair<long, Vec3>>& file_nodes,
-                         const std::unordered_map<long, int>& node_line,
-                         std::vector<RawTet> tets, const std::vector<long>& fixed_tags,
-                         bool reorient, std::map<long, std::string> names) {
+                         const std::unordered_map<long, int>& node_line, std::vector<RawTet> tets,
+                         const std::vector<long>& fixed_tags, bool reorient,
+                         std::map<long, std::string> names) {
   if (tets.empty()) {
     throw InvalidInput(fmt::format(
         "{}: the file contains no 4-node tetrahedra ({} nodes); mesh the volume (Gmsh: -3) and "
@@ -199,7 +199,8 @@ TaggedTetMesh build_mesh(const std::string& path,
           path, t.line, t.element_tag, t.nodes[0], t.nodes[1], t.nodes[2], t.nodes[3], volume,
           longest));
     }
-    for (std::size_t k = 0; k < 4; ++k) tet_matrix(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(k)) = v[k];
+    for (std::size_t k = 0; k < 4; ++k)
+      tet_matrix(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(k)) = v[k];
     tags[e] = t.tag;
   }
   std::vector<int> fixed;
@@ -309,8 +310,8 @@ TaggedTetMesh read_gmsh(const std::string& path, const GmshReadOptions& options)
           const long np = in.to_long(at, "the number of physical tags");
           std::vector<long> phys;
           for (long p = 0; p < np; ++p) {
-            phys.push_back(std::labs(in.to_long(at + 1 + static_cast<std::size_t>(p),
-                                                "a physical tag")));
+            phys.push_back(
+                std::labs(in.to_long(at + 1 + static_cast<std::size_t>(p), "a physical tag")));
           }
           entity_physicals[pack_physical(dim, tag)] = phys;
         }
@@ -349,9 +350,9 @@ TaggedTetMesh read_gmsh(const std::string& path, const GmshReadOptions& options)
           in.require_next("a node line 'tag x y z'");
           in.require_tokens(4, "a node line 'tag x y z'");
           const long tag = in.to_long(0, "the node tag");
-          nodes.emplace_back(tag, Vec3(in.to_double(1, "coordinate x"),
-                                       in.to_double(2, "coordinate y"),
-                                       in.to_double(3, "coordinate z")));
+          nodes.emplace_back(tag,
+                             Vec3(in.to_double(1, "coordinate x"), in.to_double(2, "coordinate y"),
+                                  in.to_double(3, "coordinate z")));
           node_line[tag] = in.line();
         }
       }
@@ -376,14 +377,16 @@ TaggedTetMesh read_gmsh(const std::string& path, const GmshReadOptions& options)
             in.require_next("an element line 'tag node...'");
             const long tag = in.to_long(0, "the element tag");
             std::vector<long> enodes;
-            for (std::size_t j = 1; j < in.size(); ++j) enodes.push_back(in.to_long(j, "a node tag"));
+            for (std::size_t j = 1; j < in.size(); ++j)
+              enodes.push_back(in.to_long(j, "a node tag"));
             if (type == 4) {
               if (enodes.size() != 4) {
-                in.fail(fmt::format("tetrahedron {} must have 4 nodes, got {}", tag,
-                                    enodes.size()),
+                in.fail(fmt::format("tetrahedron {} must have 4 nodes, got {}", tag, enodes.size()),
                         "");
               }
-              tets.push_back(RawTet{{enodes[0], enodes[1], enodes[2], enodes[3]}, tag, in.line(),
+              tets.push_back(RawTet{{enodes[0], enodes[1], enodes[2], enodes[3]},
+                                    tag,
+                                    in.line(),
                                     phys.empty() ? 0 : static_cast<int>(phys.front())});
             }
             element_groups.emplace_back(std::move(enodes), phys);
@@ -399,8 +402,8 @@ TaggedTetMesh read_gmsh(const std::string& path, const GmshReadOptions& options)
           const long ntags = in.to_long(2, "the number of element tags");
           const std::size_t first_node = 3 + static_cast<std::size_t>(std::max(0L, ntags));
           if (in.size() < first_node) {
-            in.fail(fmt::format("element {} announces {} tags but the line has only {} values",
-                                tag, ntags, in.size()),
+            in.fail(fmt::format("element {} announces {} tags but the line has only {} values", tag,
+                                ntags, in.size()),
                     "");
           }
           std::vector<long> phys;
@@ -415,7 +418,9 @@ TaggedTetMesh read_gmsh(const std::string& path, const GmshReadOptions& options)
               in.fail(fmt::format("tetrahedron {} must have 4 nodes, got {}", tag, enodes.size()),
                       "");
             }
-            tets.push_back(RawTet{{enodes[0], enodes[1], enodes[2], enodes[3]}, tag, in.line(),
+            tets.push_back(RawTet{{enodes[0], enodes[1], enodes[2], enodes[3]},
+                                  tag,
+                                  in.line(),
                                   phys.empty() ? 0 : static_cast<int>(phys.front())});
           }
           element_groups.emplace_back(std::move(enodes), phys);
@@ -459,9 +464,9 @@ TaggedTetMesh read_gmsh(const std::string& path, const GmshReadOptions& options)
       if (in_group) fixed_tags.insert(fixed_tags.end(), enodes.begin(), enodes.end());
     }
     if (!group_tags.empty() && fixed_tags.empty() && options.require_fixed_group) {
-      throw InvalidInput(fmt::format(
-          "{}: the physical group '{}' has no elements; save all elements of the group", path,
-          options.fixed_group));
+      throw InvalidInput(
+          fmt::format("{}: the physical group '{}' has no elements; save all elements of the group",
+                      path, options.fixed_group));
     }
   }
   return build_mesh(path, nodes, node_line, std::move(tets), fixed_tags, options.reorient,
@@ -481,7 +486,8 @@ TaggedTetMesh read_tetgen(const std::string& node_path, const std::string& ele_p
     const long dim = in.size() > 1 ? in.to_long(1, "the dimension") : 3;
     const long attributes = in.size() > 2 ? in.to_long(2, "the number of attributes") : 0;
     const long markers = in.size() > 3 ? in.to_long(3, "the boundary marker flag") : 0;
-    if (count <= 0) in.fail(fmt::format("the number of points must be positive, got {}", count), "");
+    if (count <= 0)
+      in.fail(fmt::format("the number of points must be positive, got {}", count), "");
     if (dim != 3) in.fail(fmt::format("the dimension must be 3, got {}", dim), "");
     if (options.fixed_marker && markers == 0) {
       in.fail("the file has no boundary markers, but fixed nodes are selected by marker",
@@ -489,8 +495,8 @@ TaggedTetMesh read_tetgen(const std::string& node_path, const std::string& ele_p
     }
     for (long k = 0; k < count; ++k) {
       in.require_next("a point line '<#> <x> <y> <z> ...'");
-      const std::size_t expected = 4 + static_cast<std::size_t>(std::max(0L, attributes)) +
-                                   (markers != 0 ? 1U : 0U);
+      const std::size_t expected =
+          4 + static_cast<std::size_t>(std::max(0L, attributes)) + (markers != 0 ? 1U : 0U);
       in.require_tokens(expected, "a point line '<#> <x> <y> <z> [attributes] [marker]'");
       const long tag = in.to_long(0, "the point number");
       if (k == 0) base = tag;
@@ -507,9 +513,9 @@ TaggedTetMesh read_tetgen(const std::string& node_path, const std::string& ele_p
       }
     }
     if (options.fixed_marker && fixed_tags.empty()) {
-      throw InvalidInput(fmt::format(
-          "{}: no node has the fixed boundary marker {}; mark the fixed core's facets", node_path,
-          *options.fixed_marker));
+      throw InvalidInput(
+          fmt::format("{}: no node has the fixed boundary marker {}; mark the fixed core's facets",
+                      node_path, *options.fixed_marker));
     }
   }
   std::vector<RawTet> tets;
@@ -535,15 +541,15 @@ TaggedTetMesh read_tetgen(const std::string& node_path, const std::string& ele_p
       for (std::size_t j = 0; j < 4; ++j) {
         t.nodes[j] = in.to_long(1 + j, "a node index");
         if (t.nodes[j] < base || t.nodes[j] >= base + static_cast<long>(nodes.size())) {
-          in.fail(fmt::format("tetrahedron {} refers to node {}, out of range [{}, {}]",
-                              t.element_tag, t.nodes[j], base,
-                              base + static_cast<long>(nodes.size()) - 1),
-                  "check that .node and .ele belong together");
+          in.fail(
+              fmt::format("tetrahedron {} refers to node {}, out of range [{}, {}]", t.element_tag,
+                          t.nodes[j], base, base + static_cast<long>(nodes.size()) - 1),
+              "check that .node and .ele belong together");
         }
       }
-      t.tag = attributes > 0
-                  ? static_cast<int>(in.to_double(static_cast<std::size_t>(1 + per), "the region attribute"))
-                  : 0;
+      t.tag = attributes > 0 ? static_cast<int>(in.to_double(static_cast<std::size_t>(1 + per),
+                                                             "the region attribute"))
+                             : 0;
       tets.push_back(t);
     }
   }

@@ -37,8 +37,8 @@ class BisectionMesh {
     const std::uint64_t key = edge_key(a, b);
     const auto it = midpoints_.find(key);
     if (it != midpoints_.end()) return it->second;
-    const int m = add_vertex(0.5 * (ref_[static_cast<std::size_t>(a)] +
-                                    ref_[static_cast<std::size_t>(b)]));
+    const int m =
+        add_vertex(0.5 * (ref_[static_cast<std::size_t>(a)] + ref_[static_cast<std::size_t>(b)]));
     midpoints_.emplace(key, m);
     return m;
   }
@@ -91,8 +91,8 @@ constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
 void check_option(bool ok, const char* field, double value, const char* range) {
   if (!ok) {
-    throw InvalidInput(fmt::format("SphereFingertipOptions.{}: must be {}, got {}", field, range,
-                                   value));
+    throw InvalidInput(
+        fmt::format("SphereFingertipOptions.{}: must be {}, got {}", field, range, value));
   }
 }
 
@@ -100,17 +100,17 @@ void check_option(bool ok, const char* field, double value, const char* range) {
 
 TetMesh make_sphere_fingertip(const SphereFingertipOptions& o) {
   check_option(std::isfinite(o.radius) && o.radius > 0.0, "radius", o.radius, "> 0 (m)");
-  check_option(std::isfinite(o.contact_radius) && o.contact_radius > 0.0 &&
-                   o.contact_radius <= o.radius,
-               "contact_radius", o.contact_radius, "in (0, radius] (m)");
+  check_option(
+      std::isfinite(o.contact_radius) && o.contact_radius > 0.0 && o.contact_radius <= o.radius,
+      "contact_radius", o.contact_radius, "in (0, radius] (m)");
   check_option(std::isfinite(o.elements_across_contact) && o.elements_across_contact >= 1.0 &&
                    o.elements_across_contact <= 200.0,
                "elements_across_contact", o.elements_across_contact, "in [1, 200]");
-  check_option(std::isfinite(o.fine_zone_factor) && o.fine_zone_factor >= 1.0,
-               "fine_zone_factor", o.fine_zone_factor, ">= 1");
+  check_option(std::isfinite(o.fine_zone_factor) && o.fine_zone_factor >= 1.0, "fine_zone_factor",
+               o.fine_zone_factor, ">= 1");
   check_option(std::isfinite(o.growth) && o.growth > 0.0, "growth", o.growth, "> 0");
-  check_option(std::isfinite(o.max_element_size) && o.max_element_size >= 0.0,
-               "max_element_size", o.max_element_size, ">= 0 (m, 0 = R/2)");
+  check_option(std::isfinite(o.max_element_size) && o.max_element_size >= 0.0, "max_element_size",
+               o.max_element_size, ">= 0 (m, 0 = R/2)");
 
   const double h_contact = o.contact_radius / o.elements_across_contact;
   const double h_max = o.max_element_size > 0.0 ? o.max_element_size : 0.5 * o.radius;
@@ -129,7 +129,9 @@ TetMesh make_sphere_fingertip(const SphereFingertipOptions& o) {
   BisectionMesh mesh(o.radius);
   constexpr int kCells[3] = {4, 4, 2};
   std::vector<int> grid;
-  auto grid_index = [&](int i, int j, int k) { return (k * (kCells[1] + 1) + j) * (kCells[0] + 1) + i; };
+  auto grid_index = [&](int i, int j, int k) {
+    return (k * (kCells[1] + 1) + j) * (kCells[0] + 1) + i;
+  };
   for (int k = 0; k <= kCells[2]; ++k) {
     for (int j = 0; j <= kCells[1]; ++j) {
       for (int i = 0; i <= kCells[0]; ++i) {
@@ -221,7 +223,8 @@ TetMesh make_sphere_fingertip(const SphereFingertipOptions& o) {
   TetMatrix tet_matrix(static_cast<Eigen::Index>(tets.size()), 4);
   for (std::size_t t = 0; t < tets.size(); ++t) {
     std::array<int, 4> v = tets[t].v;
-    if (signed_tet_volume(mesh.phys(v[0]), mesh.phys(v[1]), mesh.phys(v[2]), mesh.phys(v[3])) < 0.0) {
+    if (signed_tet_volume(mesh.phys(v[0]), mesh.phys(v[1]), mesh.phys(v[2]), mesh.phys(v[3])) <
+        0.0) {
       std::swap(v[2], v[3]);
     }
     for (std::size_t a = 0; a < 4; ++a) {

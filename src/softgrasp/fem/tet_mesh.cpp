@@ -29,9 +29,10 @@ TetMesh::TetMesh(PointMatrix nodes, TetMatrix tets, std::vector<int> fixed_nodes
     : nodes_(std::move(nodes)), tets_(std::move(tets)), fixed_nodes_(std::move(fixed_nodes)) {
   const Eigen::Index n = nodes_.rows();
   if (tets_.rows() == 0) {
-    throw InvalidInput(fmt::format("TetMesh: the mesh has no tetrahedra ({} nodes); "
-                                   "a volume mesh needs at least one tet",
-                                   n));
+    throw InvalidInput(
+        fmt::format("TetMesh: the mesh has no tetrahedra ({} nodes); "
+                    "a volume mesh needs at least one tet",
+                    n));
   }
   // coordinates
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -55,10 +56,9 @@ TetMesh::TetMesh(PointMatrix nodes, TetMatrix tets, std::vector<int> fixed_nodes
       }
       referenced[static_cast<std::size_t>(v)] = 1;
     }
-    const std::array<Vec3, 4> x = {nodes_.row(tets_(t, 0)).transpose(),
-                                   nodes_.row(tets_(t, 1)).transpose(),
-                                   nodes_.row(tets_(t, 2)).transpose(),
-                                   nodes_.row(tets_(t, 3)).transpose()};
+    const std::array<Vec3, 4> x = {
+        nodes_.row(tets_(t, 0)).transpose(), nodes_.row(tets_(t, 1)).transpose(),
+        nodes_.row(tets_(t, 2)).transpose(), nodes_.row(tets_(t, 3)).transpose()};
     double longest = 0.0;
     for (int a = 0; a < 4; ++a) {
       for (int b = a + 1; b < 4; ++b) longest = std::max(longest, (x[a] - x[b]).norm());

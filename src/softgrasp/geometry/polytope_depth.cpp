@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <queue>
 #include <utility>
 
-#include <Eigen/QR>
 
 #include "softgrasp/core/error.hpp"
 
@@ -29,7 +29,9 @@ class ExpandingHull {
     bool alive = true;
   };
 
-  explicit ExpandingHull(double visibility_tolerance) : eps_(visibility_tolerance) {}
+  explicit ExpandingHull(double visibility_tolerance) : eps_(visibility_tolerance) {
+    facets_.reserve(4096);
+  }
 
   // Picks D+1 affinely independent candidates greedily (largest distance from the affine hull
   // of those already chosen). Returns the affine rank found; builds the simplex when it is D.
@@ -98,11 +100,15 @@ class ExpandingHull {
   // not a closed ridge cycle, which only happens through round-off.
   bool insert_from(const Vec& p, int start) {
     const int pid = static_cast<int>(points_.size());
-    std::vector<int> visible{start};
-    std::vector<std::pair<int, int>> horizon;  // (visible facet, slot of the ridge's opposite)
+    // Scratch buffers are members, reused across insertions.
+    std::vector<int>& visible = visible_;
+    std::vector<std::pair<int, int>>& horizon = horizon_;  // (visible facet, ridge slot)
+    std::vector<int>& touched = touched_;
+    visible.assign(1, start);
+    horizon.clear();
+    touched.assign(1, start);
     state_.resize(facets_.size(), 0);
     state_[start] = 1;
-    std::vector<int> touched{start};
     for (size_t i = 0; i < visible.size(); ++i) {
       const int f = visible[i];
       for (int k = 0; k < D; ++k) {
@@ -120,14 +126,15 @@ class ExpandingHull {
 
     // New facets: each horizon ridge joined to p (p in the last slot).
     const int first_new = static_cast<int>(facets_.size());
-    std::vector<Facet> created(horizon.size());
-    struct Link {
-      std::array<int, D - 2> key;
-      int facet;
-      int slot;
-    };
-    std::vector<Link> links;
-    links.reserve(horizon.size() * (D - 1));
+    std::vector<Facet>& created = created_;
+    created.assign(horizon.size(), Facet{});
+    // Vertex lists stay sorted (the new point has the largest index), so a sub-ridge key is
+    // sorted without sorting. Each sub-ridge must be shared by exactly two new facets: match
+    // them through an open-addressing table.
+    size_t capacity = 16;
+    while (capacity < 4 * horizon.size() * (D - 1)) capacity *= 2;
+    table_.assign(capacity, Link{{}, -1, 0});
+    size_t unmatched = 0;
     for (size_t h = 0; h < horizon.size(); ++h) {
       const auto [f, k] = horizon[h];
       Facet& nf = created[h];
@@ -139,32 +146,34 @@ class ExpandingHull {
       nf.vertex[D - 1] = pid;
       nf.neighbor[D - 1] = facets_[f].neighbor[k];
       for (int m = 0; m < D - 1; ++m) {
-        Link link{};
-        int q = 0;
-        for (int j = 0; j < D - 1; ++j) {
-          if (j != m) link.key[q++] = nf.vertex[j];
+        Link link{{}, first_new + static_cast<int>(h), m};
+        std::uint64_t hash = 1469598103934665603ULL;
+        for (int j = 0, q = 0; j < D - 1; ++j) {
+          if (j == m) continue;
+          link.key[q++] = nf.vertex[j];
+          hash = (hash ^ static_cast<std::uint64_t>(nf.vertex[j])) * 1099511628211ULL;
         }
-        std::sort(link.key.begin(), link.key.end());
-        link.facet = first_new + static_cast<int>(h);
-        link.slot = m;
-        links.push_back(link);
+        for (size_t i = hash & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
+          Link& entry = table_[i];
+          if (entry.facet == -1) {
+            entry = link;
+            ++unmatched;
+            break;
+          }
+          if (entry.key == link.key) {
+            if (entry.slot < 0) return false;  // a third facet on one sub-ridge
+            created[entry.facet - first_new].neighbor[entry.slot] = link.facet;
+            nf.neighbor[m] = entry.facet;
+            entry.slot = -1;  // matched; stays in the table to keep probe chains intact
+            --unmatched;
+            break;
+          }
+        }
       }
     }
-    std::sort(links.begin(), links.end(), [](const Link& a, const Link& b) {
-      return a.key != b.key ? a.key < b.key : a.facet < b.facet;
-    });
-    // Every sub-ridge must be shared by exactly two new facets.
-    if (links.size() % 2 != 0) return false;
-    for (size_t i = 0; i < links.size(); i += 2) {
-      if (links[i].key != links[i + 1].key) return false;
-      if (i + 2 < links.size() && links[i + 2].key == links[i].key) return false;
-    }
+    if (unmatched != 0) return false;
     // Commit: points, facets, adjacency.
     points_.push_back(p);
-    for (size_t i = 0; i < links.size(); i += 2) {
-      created[links[i].facet - first_new].neighbor[links[i].slot] = links[i + 1].facet;
-      created[links[i + 1].facet - first_new].neighbor[links[i + 1].slot] = links[i].facet;
-    }
     for (size_t h = 0; h < horizon.size(); ++h) {
       const auto [f, k] = horizon[h];
       Facet& outer = facets_[facets_[f].neighbor[k]];
@@ -174,7 +183,10 @@ class ExpandingHull {
     }
     for (int f : visible) facets_[f].alive = false;
     for (size_t h = 0; h < created.size(); ++h) {
-      set_plane(created[h]);
+      const auto [f, k] = horizon[h];
+      if (!set_plane_through_ridge(created[h], facets_[f], facets_[facets_[f].neighbor[k]])) {
+        set_plane(created[h], &facets_[f].normal, &facets_[facets_[f].neighbor[k]].normal);
+      }
       facets_.push_back(created[h]);
       heap_.emplace(created[h].offset, first_new + static_cast<int>(h));
     }
@@ -197,12 +209,70 @@ class ExpandingHull {
   int facet_count() const { return live_ + D + 1; }
 
  private:
-  void set_plane(Facet& facet) const {
-    Eigen::Matrix<double, D, D - 1> edges;
+  // A new facet joins a horizon ridge to the new point p. Its normal lies in the plane of the
+  // normals of the two old facets at that ridge (visible f, hidden g): the ridge's orthogonal
+  // complement. n ∝ (n_g·(p − r)) n_f − (n_f·(p − r)) n_g is orthogonal to p − r, with r on the
+  // ridge. O(D) work; accepted only if every vertex then lies on the plane to round-off (the
+  // caller falls back to Gram–Schmidt otherwise, so errors never accumulate).
+  bool set_plane_through_ridge(Facet& facet, const Facet& f, const Facet& g) const {
+    const Vec& r = points_[facet.vertex[0]];
+    const Vec& p = points_[facet.vertex[D - 1]];
+    const Vec d = p - r;
+    Vec n = g.normal.dot(d) * f.normal - f.normal.dot(d) * g.normal;
+    const double norm = n.norm();
+    if (!(norm > 0.0)) return false;
+    n /= norm;
+    double offset = n.dot(r);
+    const double scale = d.norm();
+    for (int k = 1; k < D; ++k) {
+      if (std::abs(n.dot(points_[facet.vertex[k]]) - offset) > 1e-11 * scale) return false;
+    }
+    if (n.dot(interior_) > offset) {
+      n = -n;
+      offset = -offset;
+    }
+    facet.normal = n;
+    facet.offset = offset;
+    return true;
+  }
+
+  // Hyperplane through the facet's D vertices: an orthonormal basis of its D−1 edge vectors
+  // (modified Gram–Schmidt, applied twice for orthogonality), then the component of a hint
+  // vector orthogonal to it. Hints are the normals of the facets the new one lies between (the
+  // new normal is close to them); the coordinate axes are the fallback.
+  void set_plane(Facet& facet, const Vec* hint_a = nullptr, const Vec* hint_b = nullptr) const {
+    std::array<Vec, D - 1> q;
     const Vec& v0 = points_[facet.vertex[0]];
-    for (int k = 1; k < D; ++k) edges.col(k - 1) = points_[facet.vertex[k]] - v0;
-    const Eigen::HouseholderQR<Eigen::Matrix<double, D, D - 1>> qr(edges);
-    Vec n = qr.householderQ() * Vec::Unit(D - 1);
+    for (int k = 1; k < D; ++k) {
+      Vec e = points_[facet.vertex[k]] - v0;
+      for (int pass = 0; pass < 2; ++pass) {
+        for (int j = 0; j < k - 1; ++j) e -= q[j].dot(e) * q[j];
+      }
+      const double norm = e.norm();
+      q[k - 1] = norm > 0.0 ? Vec(e / norm) : Vec::Zero();
+    }
+    const auto residual = [&q](const Vec& v) {
+      Vec r = v;
+      for (int pass = 0; pass < 2; ++pass) {
+        for (int j = 0; j < D - 1; ++j) r -= q[j].dot(r) * q[j];
+      }
+      return r;
+    };
+    Vec n = Vec::Zero();
+    double best = 0.0;
+    const auto consider = [&](const Vec& v) {
+      const Vec r = residual(v);
+      const double norm = r.norm();
+      if (norm > best) {
+        best = norm;
+        n = r / norm;
+      }
+    };
+    if (hint_a != nullptr) consider(*hint_a);
+    if (hint_b != nullptr) consider(*hint_b);
+    if (best < 1e-3) {
+      for (int k = 0; k < D; ++k) consider(Vec::Unit(k));
+    }
     double offset = n.dot(v0);
     if (n.dot(interior_) > offset) {
       n = -n;
@@ -212,7 +282,18 @@ class ExpandingHull {
     facet.offset = offset;
   }
 
+  struct Link {
+    std::array<int, D - 2> key;  // the shared sub-ridge (the new point is implicit)
+    int facet;
+    int slot;
+  };
+
   double eps_;
+  std::vector<int> visible_;
+  std::vector<int> touched_;
+  std::vector<std::pair<int, int>> horizon_;
+  std::vector<Facet> created_;
+  std::vector<Link> table_;
   std::vector<Vec> points_;
   std::vector<Facet> facets_;
   std::vector<char> state_;

@@ -1,0 +1,466 @@
+#include "softgrasp/fem/plane_contact.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+
+#include "softgrasp/core/error.hpp"
+#include "sparse_cholesky.hpp"
+
+namespace softgrasp::fem {
+
+const char* to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kConverged:
+      return "converged";
+    case SolveStatus::kMaxIterations:
+      return "max_iterations";
+    case SolveStatus::kFactorizationFailed:
+      return "factorization_failed";
+    case SolveStatus::kSingularContact:
+      return "singular_contact";
+  }
+  return "unknown";
+}
+
+struct LinearContactSolver::Impl {
+  TetMesh mesh;
+  ElasticMaterial material;
+  Eigen::SparseMatrix<double> K;
+  std::vector<int> free_index;  // per global DoF: index among the free DoFs, or −1 when fixed
+  Eigen::Index num_free = 0;
+  internal::SparseCholesky cholesky;
+  double factor_seconds = 0.0;
+  std::vector<int> candidates;     // non-fixed boundary nodes
+  std::vector<int> candidate_pos;  // per node: position in candidates, or −1
+  double length_scale = 0.0;       // bounding-box diagonal (m)
+  // flexibility columns for the plane normal `cached_normal`: column j holds m·u_i at every
+  // candidate i for a unit force m at candidate node j (G_ij, m/N; symmetric by reciprocity)
+  Vec3 cached_normal = Vec3::Zero();
+  std::unordered_map<int, Eigen::VectorXd> columns;
+
+  Impl(TetMesh m, const ElasticMaterial& mat) : mesh(std::move(m)), material(mat) {}
+
+  // Solves K_ff w = f_f for a set of global load vectors given as free-DoF columns.
+  Eigen::MatrixXd solve_free(const Eigen::MatrixXd& rhs) const { return cholesky.solve(rhs); }
+
+  void ensure_columns(const std::vector<int>& nodes, const Vec3& m, int* solves) {
+    std::vector<int> missing;
+    for (int j : nodes) {
+      if (columns.find(j) == columns.end()) missing.push_back(j);
+    }
+    constexpr std::size_t kBatch = 64;
+    for (std::size_t start = 0; start < missing.size(); start += kBatch) {
+      const std::size_t count = std::min(kBatch, missing.size() - start);
+      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(num_free, static_cast<Eigen::Index>(count));
+      for (std::size_t c = 0; c < count; ++c) {
+        const int j = missing[start + c];
+        for (int k = 0; k < 3; ++k) {
+          const int f = free_index[static_cast<std::size_t>(3 * j + k)];
+          if (f >= 0) rhs(f, static_cast<Eigen::Index>(c)) = m(k);
+        }
+      }
+      const Eigen::MatrixXd w = solve_free(rhs);
+      *solves += static_cast<int>(count);
+      for (std::size_t c = 0; c < count; ++c) {
+        Eigen::VectorXd col(static_cast<Eigen::Index>(candidates.size()));
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+          double v = 0.0;
+          for (int k = 0; k < 3; ++k) {
+            const int f = free_index[static_cast<std::size_t>(3 * candidates[i] + k)];
+            if (f >= 0) v += m(k) * w(f, static_cast<Eigen::Index>(c));
+          }
+          col(static_cast<Eigen::Index>(i)) = v;
+        }
+        columns.emplace(missing[start + c], std::move(col));
+      }
+    }
+  }
+};
+
+LinearContactSolver::LinearContactSolver(TetMesh mesh, const ElasticMaterial& material)
+    : impl_(std::make_unique<Impl>(std::move(mesh), material)) {
+  validate(material, "LinearContactSolver: material");
+  Impl& s = *impl_;
+  if (s.mesh.fixed_nodes().empty()) {
+    throw InvalidInput(fmt::format(
+        "LinearContactSolver: the mesh has no fixed nodes ({} nodes); the body would be free to "
+        "move rigidly, fix its core (e.g. a Gmsh physical group \"fixed\")",
+        s.mesh.num_nodes()));
+  }
+  s.K = assemble_stiffness(s.mesh, material);
+  const Eigen::Index n = s.mesh.num_nodes();
+  s.free_index.assign(static_cast<std::size_t>(3 * n), -1);
+  int next = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (s.mesh.is_fixed(static_cast<int>(i))) continue;
+    for (int k = 0; k < 3; ++k) s.free_index[static_cast<std::size_t>(3 * i + k)] = next++;
+  }
+  s.num_free = next;
+  // K_ff: keep the free rows and columns
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(static_cast<std::size_t>(s.K.nonZeros()));
+  for (int col = 0; col < s.K.outerSize(); ++col) {
+    const int fc = s.free_index[static_cast<std::size_t>(col)];
+    if (fc < 0) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(s.K, col); it; ++it) {
+      const int fr = s.free_index[static_cast<std::size_t>(it.row())];
+      if (fr >= fc) triplets.emplace_back(fr, fc, it.value());
+    }
+  }
+  Eigen::SparseMatrix<double> Kff(s.num_free, s.num_free);
+  Kff.setFromTriplets(triplets.begin(), triplets.end());
+  const auto t0 = std::chrono::steady_clock::now();
+  if (s.num_free > 0) s.cholesky.factorize(Kff);
+  s.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  s.candidate_pos.assign(static_cast<std::size_t>(n), -1);
+  for (int i : s.mesh.boundary_nodes()) {
+    if (s.mesh.is_fixed(i)) continue;
+    s.candidate_pos[static_cast<std::size_t>(i)] = static_cast<int>(s.candidates.size());
+    s.candidates.push_back(i);
+  }
+  const Vec3 lo = s.mesh.nodes().colwise().minCoeff().transpose();
+  const Vec3 hi = s.mesh.nodes().colwise().maxCoeff().transpose();
+  s.length_scale = (hi - lo).norm();
+}
+
+LinearContactSolver::~LinearContactSolver() = default;
+LinearContactSolver::LinearContactSolver(LinearContactSolver&&) noexcept = default;
+LinearContactSolver& LinearContactSolver::operator=(LinearContactSolver&&) noexcept = default;
+
+const TetMesh& LinearContactSolver::mesh() const { return impl_->mesh; }
+const ElasticMaterial& LinearContactSolver::material() const { return impl_->material; }
+const Eigen::SparseMatrix<double>& LinearContactSolver::stiffness() const { return impl_->K; }
+double LinearContactSolver::factorization_seconds() const { return impl_->factor_seconds; }
+const char* LinearContactSolver::sparse_solver_name() { return internal::SparseCholesky::name(); }
+
+namespace {
+
+// Canonical tangents of REFERENCES §1 for the contact normal n.
+void canonical_tangents(const Vec3& n, Vec3* t1, Vec3* t2) {
+  const Vec3 a = std::abs(n.x()) >= 0.9 ? Vec3::UnitY() : Vec3::UnitX();
+  *t1 = n.cross(a).normalized();
+  *t2 = n.cross(*t1);
+}
+
+// Area of the part of triangle (p[0..2]) where the linearly interpolated φ is negative.
+double negative_part_area(const std::array<Eigen::Vector2d, 3>& p,
+                          const std::array<double, 3>& phi) {
+  std::vector<Eigen::Vector2d> poly;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::size_t j = (i + 1) % 3;
+    if (phi[i] < 0.0) poly.push_back(p[i]);
+    if ((phi[i] < 0.0) != (phi[j] < 0.0)) {
+      const double t = phi[i] / (phi[i] - phi[j]);
+      poly.push_back(p[i] + t * (p[j] - p[i]));
+    }
+  }
+  double area = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
+    area += a.x() * b.y() - a.y() * b.x();
+  }
+  return 0.5 * std::abs(area);
+}
+
+double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain: indices into pts of the convex hull, counter-clockwise.
+std::vector<std::size_t> convex_hull_2d(const std::vector<Eigen::Vector2d>& pts) {
+  std::vector<std::size_t> order(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return pts[a].x() < pts[b].x() || (pts[a].x() == pts[b].x() && pts[a].y() < pts[b].y());
+  });
+  if (pts.size() < 3) return order;
+  std::vector<std::size_t> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    while (k >= 2 && cross2(pts[hull[k - 2]], pts[hull[k - 1]], pts[order[i]]) <= 0.0) --k;
+    hull[k++] = order[i];
+  }
+  for (std::size_t i = order.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(pts[hull[k - 2]], pts[hull[k - 1]], pts[order[i - 1]]) <= 0.0) --k;
+    hull[k++] = order[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+}  // namespace
+
+PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
+                                              const PlaneContactOptions& options) {
+  Impl& s = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  // input checks
+  if (!std::isfinite(options.normal_force) || !(options.normal_force > 0.0)) {
+    throw InvalidInput(fmt::format(
+        "PlaneContactOptions.normal_force: must be > 0 (N), got {}; the finger must press on "
+        "the plane",
+        options.normal_force));
+  }
+  if (!std::isfinite(options.friction_coefficient) || options.friction_coefficient < 0.0) {
+    throw InvalidInput(fmt::format("PlaneContactOptions.friction_coefficient: must be >= 0, got {}",
+                                   options.friction_coefficient));
+  }
+  if (options.max_iterations < 1) {
+    throw InvalidInput(fmt::format("PlaneContactOptions.max_iterations: must be >= 1, got {}",
+                                   options.max_iterations));
+  }
+  if (!plane.point.allFinite() || !plane.normal.allFinite() || !(plane.normal.norm() > 0.0)) {
+    throw InvalidInput(fmt::format(
+        "RigidPlane: point and normal must be finite and the normal non-zero (point ({}, {}, {}), "
+        "normal ({}, {}, {}))",
+        plane.point.x(), plane.point.y(), plane.point.z(), plane.normal.x(), plane.normal.y(),
+        plane.normal.z()));
+  }
+  const Vec3 m = plane.normal.normalized();
+  const double F = options.normal_force;
+  PlaneContactResult result;
+  const Eigen::Index n = s.mesh.num_nodes();
+  result.displacement = PointMatrix::Zero(n, 3);
+  result.traction = Eigen::VectorXd::Zero(n);
+  result.gap = Eigen::VectorXd::Zero(n);
+  result.in_contact.assign(static_cast<std::size_t>(n), 0);
+  if (!s.cholesky.ok() || s.candidates.empty()) {
+    result.status = SolveStatus::kFactorizationFailed;
+    return result;
+  }
+  if ((m - s.cached_normal).norm() > 1e-14) {
+    s.columns.clear();
+    s.cached_normal = m;
+  }
+
+  // initial distances d_i = m·(X_i − p) of the candidates; start from the closest node(s)
+  const std::size_t nc = s.candidates.size();
+  Eigen::VectorXd d(static_cast<Eigen::Index>(nc));
+  for (std::size_t c = 0; c < nc; ++c) {
+    d(static_cast<Eigen::Index>(c)) =
+        m.dot(s.mesh.nodes().row(s.candidates[c]).transpose() - plane.point);
+  }
+  const double d_min = d.minCoeff();
+  std::vector<int> active;  // positions in candidates, sorted
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (d(static_cast<Eigen::Index>(c)) <= d_min + 1e-9 * s.length_scale) {
+      active.push_back(static_cast<int>(c));
+    }
+  }
+
+  // primal–dual active set: on A solve G_AA λ_A − δ1 = −d_A, 1ᵀλ_A = F; then
+  // A ← {i ∈ A : λ_i > 0} ∪ {i ∉ A : g_i < 0}
+  Eigen::VectorXd
+      lambda_active;  // λ on solved_set, the last set the condensed system was solved on
+  std::vector<int> solved_set;
+  Eigen::VectorXd g(static_cast<Eigen::Index>(nc));
+  double delta = 0.0;
+  std::set<std::vector<int>> seen;
+  bool cautious = false;
+  for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
+    std::vector<int> nodes;
+    for (int c : active) nodes.push_back(s.candidates[static_cast<std::size_t>(c)]);
+    s.ensure_columns(nodes, m, &result.linear_solves);
+    const Eigen::Index na = static_cast<Eigen::Index>(active.size());
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(na + 1, na + 1);
+    Eigen::VectorXd rhs(na + 1);
+    for (Eigen::Index b = 0; b < na; ++b) {
+      const Eigen::VectorXd& col = s.columns.at(nodes[static_cast<std::size_t>(b)]);
+      for (Eigen::Index a = 0; a < na; ++a) M(a, b) = col(active[static_cast<std::size_t>(a)]);
+      M(b, na) = -1.0;
+      M(na, b) = 1.0;
+      rhs(b) = -d(active[static_cast<std::size_t>(b)]);
+    }
+    rhs(na) = F;
+    M.topLeftCorner(na, na) =
+        0.5 * (M.topLeftCorner(na, na) + M.topLeftCorner(na, na).transpose()).eval();
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+    const Eigen::VectorXd x = lu.solve(rhs);
+    if (!x.allFinite() || (M * x - rhs).norm() > 1e-8 * (rhs.norm() + 1e-300)) {
+      result.status = SolveStatus::kSingularContact;
+      break;
+    }
+    lambda_active = x.head(na);
+    solved_set = active;
+    delta = x(na);
+    // gaps of all candidates
+    g = d.array() - delta;
+    for (Eigen::Index b = 0; b < na; ++b) {
+      g += lambda_active(b) * s.columns.at(nodes[static_cast<std::size_t>(b)]);
+    }
+    const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
+    std::vector<int> next;
+    std::vector<char> is_active(nc, 0);
+    Eigen::Index most_negative = -1;
+    for (Eigen::Index b = 0; b < na; ++b) {
+      is_active[static_cast<std::size_t>(active[static_cast<std::size_t>(b)])] = 1;
+      if (lambda_active(b) <= 0.0 &&
+          (most_negative < 0 || lambda_active(b) < lambda_active(most_negative))) {
+        most_negative = b;
+      }
+    }
+    for (Eigen::Index b = 0; b < na; ++b) {
+      const bool keep = cautious ? b != most_negative : lambda_active(b) > 0.0;
+      if (keep) next.push_back(active[static_cast<std::size_t>(b)]);
+    }
+    // nodes enter when they penetrate, deepest first and at most 2|A| + 4 per iteration: a too
+    // small set overshoots the approach (a single node is a point load), and a pure PDAS step
+    // would then add every node pushed through the plane, each costing a flexibility column
+    std::vector<std::pair<double, int>> entering;
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double gc = g(static_cast<Eigen::Index>(c));
+      if (!is_active[c] && gc < -gap_tol) entering.emplace_back(gc, static_cast<int>(c));
+    }
+    std::sort(entering.begin(), entering.end());
+    const std::size_t cap = 2 * active.size() + 4;
+    if (entering.size() > cap) entering.resize(cap);
+    for (const auto& e : entering) next.push_back(e.second);
+    std::sort(next.begin(), next.end());
+    if (next == active) {
+      result.status = SolveStatus::kConverged;
+      break;
+    }
+    if (next.empty()) {  // cannot happen with Σλ = F > 0; keep the closest node
+      next.push_back(active.front());
+    }
+    // a repeated active set means PDAS cycles: from then on drop one node per iteration
+    if (!seen.insert(active).second) cautious = true;
+    active.swap(next);
+  }
+  if (result.iterations > options.max_iterations) result.iterations = options.max_iterations;
+  result.approach = delta;
+
+  // displacement from one solve with the contact forces; tractions, gaps, residuals
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(s.num_free);
+  for (std::size_t b = 0; b < solved_set.size(); ++b) {
+    const int node = s.candidates[static_cast<std::size_t>(solved_set[b])];
+    const double lam = lambda_active(static_cast<Eigen::Index>(b));
+    result.traction(node) = lam;
+    result.in_contact[static_cast<std::size_t>(node)] = 1;
+    for (int k = 0; k < 3; ++k) {
+      const int fi = s.free_index[static_cast<std::size_t>(3 * node + k)];
+      if (fi >= 0) f(fi) += lam * m(k);
+    }
+  }
+  const Eigen::VectorXd u_free = s.cholesky.solve(f);
+  ++result.linear_solves;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const int fi = s.free_index[static_cast<std::size_t>(3 * i + k)];
+      if (fi >= 0) result.displacement(i, k) = u_free(fi);
+    }
+    result.gap(i) = m.dot(s.mesh.nodes().row(i).transpose() +
+                          result.displacement.row(i).transpose() - plane.point) -
+                    delta;
+  }
+  {
+    // ‖K_ff u_f − f_f‖ / ‖f_f‖ through the full K (fixed DoFs carry u = 0)
+    Eigen::VectorXd u_full(3 * n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      u_full.segment<3>(3 * i) = result.displacement.row(i).transpose();
+    const Eigen::VectorXd Ku = s.K * u_full;
+    double r2 = 0.0;
+    for (Eigen::Index dof = 0; dof < 3 * n; ++dof) {
+      const int fi = s.free_index[static_cast<std::size_t>(dof)];
+      if (fi >= 0) r2 += std::pow(Ku(dof) - f(fi), 2);
+    }
+    result.equilibrium_residual = std::sqrt(r2) / std::max(f.norm(), 1e-300);
+  }
+  double residual = 0.0;
+  const double gap_scale = std::max(std::abs(delta), 1e-12 * s.length_scale);
+  for (int node : s.candidates) {
+    const double lam = result.traction(node) / F;
+    const double gn = result.gap(node) / gap_scale;
+    residual = std::max(residual, std::abs(std::min(lam, gn)));
+  }
+  result.residual = residual;
+
+  // contact patch
+  if (result.status == SolveStatus::kConverged) {
+    ContactPatch& p = result.patch;
+    const Vec3 normal_into_object = -m;
+    canonical_tangents(normal_into_object, &p.tangent1, &p.tangent2);
+    PointMatrix deformed = s.mesh.nodes() + result.displacement;
+    Vec3 cop = Vec3::Zero();
+    double total = 0.0;
+    for (int c : active) {
+      const int node = s.candidates[static_cast<std::size_t>(c)];
+      p.nodes.push_back(node);
+      cop += result.traction(node) * deformed.row(node).transpose();
+      total += result.traction(node);
+    }
+    std::sort(p.nodes.begin(), p.nodes.end());
+    cop /= total;
+    // onto the displaced plane m·(x − point) = δ
+    cop -= (m.dot(cop - plane.point) - delta) * m;
+    p.pressure_center = cop;
+    p.normal_force = total;
+    auto in_plane = [&](Eigen::Index node) {
+      const Vec3 r = deformed.row(node).transpose() - cop;
+      return Eigen::Vector2d(r.dot(p.tangent1), r.dot(p.tangent2));
+    };
+    // torsional friction about the COP (full sliding): τ_max = μ Σλ_i |r_i − COP|
+    double arm = 0.0;
+    for (int node : p.nodes) arm += result.traction(node) * in_plane(node).norm();
+    p.max_torque = options.friction_coefficient * arm;
+    p.torsional_friction = p.max_torque / F;
+    p.e_z = options.friction_coefficient > 0.0 ? p.max_torque / (options.friction_coefficient * F)
+                                               : 0.0;
+    // convex boundary
+    std::vector<Eigen::Vector2d> pts;
+    for (int node : p.nodes) pts.push_back(in_plane(node));
+    const std::vector<std::size_t> hull = convex_hull_2d(pts);
+    p.hull_world.resize(static_cast<Eigen::Index>(hull.size()), 3);
+    p.hull_plane.resize(static_cast<Eigen::Index>(hull.size()), 2);
+    for (std::size_t h = 0; h < hull.size(); ++h) {
+      const int node = p.nodes[hull[h]];
+      p.hull_nodes.push_back(node);
+      p.hull_world.row(static_cast<Eigen::Index>(h)) = deformed.row(node);
+      p.hull_plane.row(static_cast<Eigen::Index>(h)) = pts[hull[h]].transpose();
+    }
+    // area: the patch edge is where φ = k g − λ changes sign, interpolated linearly on the
+    // surface triangles; k is the node's diagonal normal stiffness mᵀK_ii m (N/m)
+    auto phi = [&](int node) {
+      const Eigen::Matrix3d Kii = Eigen::Matrix3d(s.K.block(3 * node, 3 * node, 3, 3));
+      return m.dot(Kii * m) * result.gap(node) - result.traction(node);
+    };
+    Eigen::VectorXd lumped = Eigen::VectorXd::Zero(n);
+    const TriangleMatrix& faces = s.mesh.boundary_faces();
+    for (Eigen::Index f_i = 0; f_i < faces.rows(); ++f_i) {
+      const std::array<int, 3> v = {faces(f_i, 0), faces(f_i, 1), faces(f_i, 2)};
+      if (!result.in_contact[static_cast<std::size_t>(v[0])] &&
+          !result.in_contact[static_cast<std::size_t>(v[1])] &&
+          !result.in_contact[static_cast<std::size_t>(v[2])]) {
+        continue;
+      }
+      const Vec3 x0 = deformed.row(v[0]).transpose();
+      const Vec3 face_normal =
+          (deformed.row(v[1]).transpose() - x0).cross(deformed.row(v[2]).transpose() - x0);
+      if (face_normal.dot(m) >= 0.0) continue;  // faces away from the plane
+      const std::array<Eigen::Vector2d, 3> q = {in_plane(v[0]), in_plane(v[1]), in_plane(v[2])};
+      const std::array<double, 3> ph = {phi(v[0]), phi(v[1]), phi(v[2])};
+      p.area += negative_part_area(q, ph);
+      const double full = negative_part_area(q, {-1.0, -1.0, -1.0});
+      for (int node : v) lumped(node) += full / 3.0;
+    }
+    p.contact_radius = std::sqrt(p.area / 3.14159265358979323846);
+    for (int node : p.nodes) {
+      if (lumped(node) > 0.0)
+        p.peak_pressure = std::max(p.peak_pressure, result.traction(node) / lumped(node));
+    }
+  }
+  result.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace softgrasp::fem

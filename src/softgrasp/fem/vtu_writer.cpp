@@ -1,0 +1,115 @@
+#include "softgrasp/fem/vtu_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "softgrasp/core/error.hpp"
+
+namespace softgrasp::fem {
+namespace {
+
+void write_grid(const std::string& path, const TetMesh& mesh, const ElasticMaterial* material,
+                const PlaneContactResult* result) {
+  const Eigen::Index n = mesh.num_nodes();
+  if (result != nullptr &&
+      (result->displacement.rows() != n || result->traction.size() != n ||
+       result->gap.size() != n || static_cast<Eigen::Index>(result->in_contact.size()) != n)) {
+    throw InvalidInput(fmt::format(
+        "write_vtu: the contact result has {} nodes but the mesh has {}; pass the mesh that was "
+        "solved",
+        result->displacement.rows(), n));
+  }
+  std::ofstream out(path);
+  if (!out) {
+    throw InvalidInput(
+        fmt::format("{}: cannot open the file for writing; check the directory", path));
+  }
+  out.precision(17);
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+         "  <UnstructuredGrid>\n";
+  out << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << mesh.num_tets() << "\">\n";
+  out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+         "format=\"ascii\">\n";
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out << "          " << mesh.nodes()(i, 0) << ' ' << mesh.nodes()(i, 1) << ' '
+        << mesh.nodes()(i, 2) << '\n';
+  }
+  out << "        </DataArray>\n      </Points>\n      <Cells>\n";
+  out << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (Eigen::Index t = 0; t < mesh.num_tets(); ++t) {
+    out << "          " << mesh.tets()(t, 0) << ' ' << mesh.tets()(t, 1) << ' ' << mesh.tets()(t, 2)
+        << ' ' << mesh.tets()(t, 3) << '\n';
+  }
+  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+         "format=\"ascii\">\n";
+  for (Eigen::Index t = 0; t < mesh.num_tets(); ++t) out << "          " << 4 * (t + 1) << '\n';
+  out << "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
+         "format=\"ascii\">\n";
+  for (Eigen::Index t = 0; t < mesh.num_tets(); ++t) out << "          10\n";
+  out << "        </DataArray>\n      </Cells>\n";
+
+  out << "      <PointData>\n";
+  out << "        <DataArray type=\"Int32\" Name=\"fixed\" format=\"ascii\">\n";
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out << "          " << (mesh.is_fixed(static_cast<int>(i)) ? 1 : 0) << '\n';
+  }
+  out << "        </DataArray>\n";
+  if (result != nullptr) {
+    std::vector<char> surface(static_cast<std::size_t>(n), 0);
+    for (int i : mesh.boundary_nodes()) surface[static_cast<std::size_t>(i)] = 1;
+    out << "        <DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" "
+           "format=\"ascii\">\n";
+    for (Eigen::Index i = 0; i < n; ++i) {
+      out << "          " << result->displacement(i, 0) << ' ' << result->displacement(i, 1) << ' '
+          << result->displacement(i, 2) << '\n';
+    }
+    out << "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"traction\" "
+           "format=\"ascii\">\n";
+    for (Eigen::Index i = 0; i < n; ++i) out << "          " << result->traction(i) << '\n';
+    out << "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"gap\" "
+           "format=\"ascii\">\n";
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (surface[static_cast<std::size_t>(i)]) {
+        out << "          " << result->gap(i) << '\n';
+      } else {
+        out << "          NaN\n";
+      }
+    }
+    out << "        </DataArray>\n        <DataArray type=\"Int32\" Name=\"contact\" "
+           "format=\"ascii\">\n";
+    for (Eigen::Index i = 0; i < n; ++i) {
+      out << "          " << (result->in_contact[static_cast<std::size_t>(i)] ? 1 : 0) << '\n';
+    }
+    out << "        </DataArray>\n";
+  }
+  out << "      </PointData>\n";
+  if (result != nullptr && material != nullptr) {
+    const Eigen::VectorXd vm = von_mises(tet_stresses(mesh, *material, result->displacement));
+    out << "      <CellData>\n        <DataArray type=\"Float64\" Name=\"von_mises\" "
+           "format=\"ascii\">\n";
+    for (Eigen::Index t = 0; t < vm.size(); ++t) out << "          " << vm(t) << '\n';
+    out << "        </DataArray>\n      </CellData>\n";
+  }
+  out << "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  out.flush();
+  if (!out) {
+    throw InvalidInput(fmt::format("{}: writing failed (disk full?)", path));
+  }
+}
+
+}  // namespace
+
+void write_vtu(const std::string& path, const TetMesh& mesh, const ElasticMaterial& material,
+               const PlaneContactResult& result) {
+  write_grid(path, mesh, &material, &result);
+}
+
+void write_vtu(const std::string& path, const TetMesh& mesh) {
+  write_grid(path, mesh, nullptr, nullptr);
+}
+
+}  // namespace softgrasp::fem
