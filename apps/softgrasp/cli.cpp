@@ -59,7 +59,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   quality_cmd->add_option("--cone-edges", quality.cone_edges, "friction cone edges m")
       ->check(CLI::Range(3, 4096))
       ->capture_default_str();
-  quality_cmd->add_option("--ellipsoid-points", quality.ellipsoid_points,
+  CLI::Option* points_option = quality_cmd->add_option("--ellipsoid-points", quality.ellipsoid_points,
                           "soft-finger ellipsoid points k (20 with --ellipsoid-pattern graspit20)")
       ->check(CLI::Range(5, 4096))
       ->capture_default_str();
@@ -88,7 +88,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   }
   try {
     if (*quality_cmd) {
-      if (quality.pattern == "graspit20" && quality.ellipsoid_points == kDefaultEllipsoidPoints) {
+      if (quality.pattern == "graspit20" && points_option->count() == 0) {
         quality.ellipsoid_points = 20;
       }
       return run_quality(quality, out);

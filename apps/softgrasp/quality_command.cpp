@@ -11,13 +11,14 @@
 namespace softgrasp::cli {
 namespace {
 
-// Re-throws a library validation error ("mu: must be ...") under the field's JSON location.
+// Re-throws a library validation error ("mu: must be ...") under the JSON location of the
+// object holding the field: "grasp.json:/contacts/0/mu: must be ...".
 template <typename F>
 auto with_location(const JsonPath& at, F&& f) {
   try {
     return f();
   } catch (const InvalidInput& e) {
-    at.fail(e.what());
+    throw InvalidInput(at.str() + "/" + e.what());
   }
 }
 

@@ -1,7 +1,12 @@
 softgrasp_add_test(test_fem
+  force_sweep_test.cpp
+  friction_test.cpp
   hertz_test.cpp
   linear_elasticity_test.cpp
   mesh_readers_test.cpp
+  neo_hookean_test.cpp
+  newton_contact_test.cpp
+  pad_fingertip_test.cpp
   plane_contact_test.cpp
   sphere_fingertip_test.cpp
   tet_mesh_test.cpp

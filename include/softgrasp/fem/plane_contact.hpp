@@ -31,6 +31,7 @@ enum class SolveStatus {
   kMaxIterations,        ///< the active set still changed after max_iterations
   kFactorizationFailed,  ///< the stiffness was not positive definite (e.g. unconstrained body)
   kSingularContact,      ///< the condensed contact system was singular
+  kInvertedElement,      ///< a tet inverted (J ≤ 0) and no shorter Newton step avoided it
 };
 
 /// Human-readable status name ("converged", "max_iterations", ...).

@@ -1,7 +1,12 @@
 target_sources(softgrasp PRIVATE
   hertz.cpp
+  force_sweep.cpp
+  friction.cpp
   linear_elasticity.cpp
   mesh_readers.cpp
+  neo_hookean.cpp
+  newton_contact.cpp
+  pad_fingertip.cpp
   plane_contact.cpp
   sphere_fingertip.cpp
   tet_mesh.cpp

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "softgrasp/core/error.hpp"
+#include "contact_patch_internal.hpp"
 #include "sparse_cholesky.hpp"
 
 namespace softgrasp::fem {
@@ -25,6 +26,8 @@ const char* to_string(SolveStatus status) {
       return "factorization_failed";
     case SolveStatus::kSingularContact:
       return "singular_contact";
+    case SolveStatus::kInvertedElement:
+      return "inverted_element";
   }
   return "unknown";
 }
@@ -143,12 +146,16 @@ const char* LinearContactSolver::sparse_solver_name() { return internal::SparseC
 
 namespace {
 
+}  // namespace
+
 // Canonical tangents of REFERENCES §1 for the contact normal n.
-void canonical_tangents(const Vec3& n, Vec3* t1, Vec3* t2) {
+void internal::canonical_tangents(const Vec3& n, Vec3* t1, Vec3* t2) {
   const Vec3 a = std::abs(n.x()) >= 0.9 ? Vec3::UnitY() : Vec3::UnitX();
   *t1 = n.cross(a).normalized();
   *t2 = n.cross(*t1);
 }
+
+namespace {
 
 // Area of the part of triangle (p[0..2]) where the linearly interpolated φ is negative.
 double negative_part_area(const std::array<Eigen::Vector2d, 3>& p,
@@ -198,6 +205,88 @@ std::vector<std::size_t> convex_hull_2d(const std::vector<Eigen::Vector2d>& pts)
 }
 
 }  // namespace
+
+namespace internal {
+
+void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K, const Vec3& m,
+                   const Vec3& plane_point, double mu, double F, PlaneContactResult* result) {
+  PlaneContactResult& r = *result;
+  const Eigen::Index n = mesh.num_nodes();
+  const double delta = r.approach;
+  ContactPatch& p = r.patch;
+  const Vec3 normal_into_object = -m;
+  internal::canonical_tangents(normal_into_object, &p.tangent1, &p.tangent2);
+  PointMatrix deformed = mesh.nodes() + r.displacement;
+  Vec3 cop = Vec3::Zero();
+  double total = 0.0;
+  for (Eigen::Index node = 0; node < n; ++node) {
+    if (!r.in_contact[static_cast<std::size_t>(node)]) continue;
+    p.nodes.push_back(static_cast<int>(node));
+    cop += r.traction(node) * deformed.row(node).transpose();
+    total += r.traction(node);
+  }
+  std::sort(p.nodes.begin(), p.nodes.end());
+  cop /= total;
+  // onto the displaced plane m·(x − point) = δ
+  cop -= (m.dot(cop - plane_point) - delta) * m;
+  p.pressure_center = cop;
+  p.normal_force = total;
+  auto in_plane = [&](Eigen::Index node) {
+    const Vec3 d = deformed.row(node).transpose() - cop;
+    return Eigen::Vector2d(d.dot(p.tangent1), d.dot(p.tangent2));
+  };
+  // torsional friction about the COP (full sliding): τ_max = μ Σλ_i |r_i − COP|
+  double arm = 0.0;
+  for (int node : p.nodes) arm += r.traction(node) * in_plane(node).norm();
+  p.max_torque = mu * arm;
+  p.torsional_friction = p.max_torque / F;
+  p.e_z = mu > 0.0 ? p.max_torque / (mu * F)
+                                             : 0.0;
+  // convex boundary
+  std::vector<Eigen::Vector2d> pts;
+  for (int node : p.nodes) pts.push_back(in_plane(node));
+  const std::vector<std::size_t> hull = convex_hull_2d(pts);
+  p.hull_world.resize(static_cast<Eigen::Index>(hull.size()), 3);
+  p.hull_plane.resize(static_cast<Eigen::Index>(hull.size()), 2);
+  for (std::size_t h = 0; h < hull.size(); ++h) {
+    const int node = p.nodes[hull[h]];
+    p.hull_nodes.push_back(node);
+    p.hull_world.row(static_cast<Eigen::Index>(h)) = deformed.row(node);
+    p.hull_plane.row(static_cast<Eigen::Index>(h)) = pts[hull[h]].transpose();
+  }
+  // area: the patch edge is where φ = k g − λ changes sign, interpolated linearly on the
+  // surface triangles; k is the node's diagonal normal stiffness mᵀK_ii m (N/m)
+  auto phi = [&](int node) {
+    const Eigen::Matrix3d Kii = Eigen::Matrix3d(K.block(3 * node, 3 * node, 3, 3));
+    return m.dot(Kii * m) * r.gap(node) - r.traction(node);
+  };
+  Eigen::VectorXd lumped = Eigen::VectorXd::Zero(n);
+  const TriangleMatrix& faces = mesh.boundary_faces();
+  for (Eigen::Index f_i = 0; f_i < faces.rows(); ++f_i) {
+    const std::array<int, 3> v = {faces(f_i, 0), faces(f_i, 1), faces(f_i, 2)};
+    if (!r.in_contact[static_cast<std::size_t>(v[0])] &&
+        !r.in_contact[static_cast<std::size_t>(v[1])] &&
+        !r.in_contact[static_cast<std::size_t>(v[2])]) {
+      continue;
+    }
+    const Vec3 x0 = deformed.row(v[0]).transpose();
+    const Vec3 face_normal =
+        (deformed.row(v[1]).transpose() - x0).cross(deformed.row(v[2]).transpose() - x0);
+    if (face_normal.dot(m) >= 0.0) continue;  // faces away from the plane
+    const std::array<Eigen::Vector2d, 3> q = {in_plane(v[0]), in_plane(v[1]), in_plane(v[2])};
+    const std::array<double, 3> ph = {phi(v[0]), phi(v[1]), phi(v[2])};
+    p.area += negative_part_area(q, ph);
+    const double full = negative_part_area(q, {-1.0, -1.0, -1.0});
+    for (int node : v) lumped(node) += full / 3.0;
+  }
+  p.contact_radius = std::sqrt(p.area / 3.14159265358979323846);
+  for (int node : p.nodes) {
+    if (lumped(node) > 0.0)
+      p.peak_pressure = std::max(p.peak_pressure, r.traction(node) / lumped(node));
+  }
+  }
+
+}  // namespace internal
 
 PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
                                               const PlaneContactOptions& options) {
@@ -386,77 +475,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
 
   // contact patch
   if (result.status == SolveStatus::kConverged) {
-    ContactPatch& p = result.patch;
-    const Vec3 normal_into_object = -m;
-    canonical_tangents(normal_into_object, &p.tangent1, &p.tangent2);
-    PointMatrix deformed = s.mesh.nodes() + result.displacement;
-    Vec3 cop = Vec3::Zero();
-    double total = 0.0;
-    for (int c : active) {
-      const int node = s.candidates[static_cast<std::size_t>(c)];
-      p.nodes.push_back(node);
-      cop += result.traction(node) * deformed.row(node).transpose();
-      total += result.traction(node);
-    }
-    std::sort(p.nodes.begin(), p.nodes.end());
-    cop /= total;
-    // onto the displaced plane m·(x − point) = δ
-    cop -= (m.dot(cop - plane.point) - delta) * m;
-    p.pressure_center = cop;
-    p.normal_force = total;
-    auto in_plane = [&](Eigen::Index node) {
-      const Vec3 r = deformed.row(node).transpose() - cop;
-      return Eigen::Vector2d(r.dot(p.tangent1), r.dot(p.tangent2));
-    };
-    // torsional friction about the COP (full sliding): τ_max = μ Σλ_i |r_i − COP|
-    double arm = 0.0;
-    for (int node : p.nodes) arm += result.traction(node) * in_plane(node).norm();
-    p.max_torque = options.friction_coefficient * arm;
-    p.torsional_friction = p.max_torque / F;
-    p.e_z = options.friction_coefficient > 0.0 ? p.max_torque / (options.friction_coefficient * F)
-                                               : 0.0;
-    // convex boundary
-    std::vector<Eigen::Vector2d> pts;
-    for (int node : p.nodes) pts.push_back(in_plane(node));
-    const std::vector<std::size_t> hull = convex_hull_2d(pts);
-    p.hull_world.resize(static_cast<Eigen::Index>(hull.size()), 3);
-    p.hull_plane.resize(static_cast<Eigen::Index>(hull.size()), 2);
-    for (std::size_t h = 0; h < hull.size(); ++h) {
-      const int node = p.nodes[hull[h]];
-      p.hull_nodes.push_back(node);
-      p.hull_world.row(static_cast<Eigen::Index>(h)) = deformed.row(node);
-      p.hull_plane.row(static_cast<Eigen::Index>(h)) = pts[hull[h]].transpose();
-    }
-    // area: the patch edge is where φ = k g − λ changes sign, interpolated linearly on the
-    // surface triangles; k is the node's diagonal normal stiffness mᵀK_ii m (N/m)
-    auto phi = [&](int node) {
-      const Eigen::Matrix3d Kii = Eigen::Matrix3d(s.K.block(3 * node, 3 * node, 3, 3));
-      return m.dot(Kii * m) * result.gap(node) - result.traction(node);
-    };
-    Eigen::VectorXd lumped = Eigen::VectorXd::Zero(n);
-    const TriangleMatrix& faces = s.mesh.boundary_faces();
-    for (Eigen::Index f_i = 0; f_i < faces.rows(); ++f_i) {
-      const std::array<int, 3> v = {faces(f_i, 0), faces(f_i, 1), faces(f_i, 2)};
-      if (!result.in_contact[static_cast<std::size_t>(v[0])] &&
-          !result.in_contact[static_cast<std::size_t>(v[1])] &&
-          !result.in_contact[static_cast<std::size_t>(v[2])]) {
-        continue;
-      }
-      const Vec3 x0 = deformed.row(v[0]).transpose();
-      const Vec3 face_normal =
-          (deformed.row(v[1]).transpose() - x0).cross(deformed.row(v[2]).transpose() - x0);
-      if (face_normal.dot(m) >= 0.0) continue;  // faces away from the plane
-      const std::array<Eigen::Vector2d, 3> q = {in_plane(v[0]), in_plane(v[1]), in_plane(v[2])};
-      const std::array<double, 3> ph = {phi(v[0]), phi(v[1]), phi(v[2])};
-      p.area += negative_part_area(q, ph);
-      const double full = negative_part_area(q, {-1.0, -1.0, -1.0});
-      for (int node : v) lumped(node) += full / 3.0;
-    }
-    p.contact_radius = std::sqrt(p.area / 3.14159265358979323846);
-    for (int node : p.nodes) {
-      if (lumped(node) > 0.0)
-        p.peak_pressure = std::max(p.peak_pressure, result.traction(node) / lumped(node));
-    }
+    internal::measure_patch(s.mesh, s.K, m, plane.point, options.friction_coefficient, F, &result);
   }
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

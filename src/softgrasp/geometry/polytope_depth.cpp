@@ -27,6 +27,7 @@ class ExpandingHull {
     Vec normal = Vec::Zero();
     double offset = 0.0;
     bool alive = true;
+    int generation = 0;  // bumped when the slot dies, so stale heap entries are skipped
   };
 
   explicit ExpandingHull(double visibility_tolerance) : eps_(visibility_tolerance) {
@@ -75,25 +76,9 @@ class ExpandingHull {
       }
       set_plane(facet);
       facets_.push_back(facet);
-      heap_.emplace(facet.offset, f);
+      heap_.push({facet.offset, f, 0});
     }
     return D;
-  }
-
-  // Inserts p if some facet sees it (general position search over all facets).
-  bool insert_anywhere(const Vec& p) {
-    double best = eps_;
-    int start = -1;
-    for (int f = 0; f < static_cast<int>(facets_.size()); ++f) {
-      if (!facets_[f].alive) continue;
-      const double d = facets_[f].normal.dot(p) - facets_[f].offset;
-      if (d > best) {
-        best = d;
-        start = f;
-      }
-    }
-    if (start < 0) return true;  // inside or on the hull: nothing to do
-    return insert_from(p, start);
   }
 
   // Inserts p, which facet `start` sees. Returns false (hull unchanged) when the horizon is
@@ -125,15 +110,20 @@ class ExpandingHull {
     for (int f : touched) state_[f] = 0;
 
     // New facets: each horizon ridge joined to p (p in the last slot).
-    const int first_new = static_cast<int>(facets_.size());
     std::vector<Facet>& created = created_;
     created.assign(horizon.size(), Facet{});
     // Vertex lists stay sorted (the new point has the largest index), so a sub-ridge key is
     // sorted without sorting. Each sub-ridge must be shared by exactly two new facets: match
     // them through an open-addressing table.
-    size_t capacity = 16;
-    while (capacity < 4 * horizon.size() * (D - 1)) capacity *= 2;
-    table_.assign(capacity, Link{{}, -1, 0});
+    // Load factor ≤ 1/2; entries from earlier insertions are told apart by their stamp, so the
+    // table is never cleared.
+    size_t capacity = table_.size();
+    if (capacity < 2 * horizon.size() * (D - 1)) {
+      capacity = 64;
+      while (capacity < 2 * horizon.size() * (D - 1)) capacity *= 2;
+      table_.assign(capacity, Link{});
+    }
+    const int stamp = ++stamp_;
     size_t unmatched = 0;
     for (size_t h = 0; h < horizon.size(); ++h) {
       const auto [f, k] = horizon[h];
@@ -146,7 +136,7 @@ class ExpandingHull {
       nf.vertex[D - 1] = pid;
       nf.neighbor[D - 1] = facets_[f].neighbor[k];
       for (int m = 0; m < D - 1; ++m) {
-        Link link{{}, first_new + static_cast<int>(h), m};
+        Link link{{}, static_cast<int>(h), m, stamp};  // local index until ids are assigned
         std::uint64_t hash = 1469598103934665603ULL;
         for (int j = 0, q = 0; j < D - 1; ++j) {
           if (j == m) continue;
@@ -155,14 +145,14 @@ class ExpandingHull {
         }
         for (size_t i = hash & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
           Link& entry = table_[i];
-          if (entry.facet == -1) {
+          if (entry.stamp != stamp) {
             entry = link;
             ++unmatched;
             break;
           }
-          if (entry.key == link.key) {
+          if (same_key(entry.key, link.key)) {
             if (entry.slot < 0) return false;  // a third facet on one sub-ridge
-            created[entry.facet - first_new].neighbor[entry.slot] = link.facet;
+            created[entry.facet].neighbor[entry.slot] = link.facet;
             nf.neighbor[m] = entry.facet;
             entry.slot = -1;  // matched; stays in the table to keep probe chains intact
             --unmatched;
@@ -172,23 +162,40 @@ class ExpandingHull {
       }
     }
     if (unmatched != 0) return false;
-    // Commit: points, facets, adjacency.
+    // Commit: ids (dead slots are recycled, so memory follows the live hull), adjacency.
     points_.push_back(p);
+    std::vector<int>& ids = ids_;
+    ids.resize(created.size());
+    for (size_t h = 0; h < created.size(); ++h) {
+      if (!free_.empty()) {
+        ids[h] = free_.back();
+        free_.pop_back();
+      } else {
+        ids[h] = static_cast<int>(facets_.size());
+        facets_.emplace_back();
+      }
+    }
     for (size_t h = 0; h < horizon.size(); ++h) {
       const auto [f, k] = horizon[h];
       Facet& outer = facets_[facets_[f].neighbor[k]];
       for (int j = 0; j < D; ++j) {
-        if (outer.neighbor[j] == f) outer.neighbor[j] = first_new + static_cast<int>(h);
+        if (outer.neighbor[j] == f) outer.neighbor[j] = ids[h];
+      }
+      Facet& nf = created[h];
+      for (int m = 0; m < D - 1; ++m) nf.neighbor[m] = ids[nf.neighbor[m]];
+      if (!set_plane_through_ridge(nf, facets_[f], facets_[facets_[f].neighbor[k]])) {
+        set_plane(nf, &facets_[f].normal, &facets_[facets_[f].neighbor[k]].normal);
       }
     }
-    for (int f : visible) facets_[f].alive = false;
+    for (int f : visible) {
+      facets_[f].alive = false;
+      ++facets_[f].generation;
+      free_.push_back(f);
+    }
     for (size_t h = 0; h < created.size(); ++h) {
-      const auto [f, k] = horizon[h];
-      if (!set_plane_through_ridge(created[h], facets_[f], facets_[facets_[f].neighbor[k]])) {
-        set_plane(created[h], &facets_[f].normal, &facets_[facets_[f].neighbor[k]].normal);
-      }
-      facets_.push_back(created[h]);
-      heap_.emplace(created[h].offset, first_new + static_cast<int>(h));
+      created[h].generation = facets_[ids[h]].generation;
+      facets_[ids[h]] = created[h];
+      heap_.push({created[h].offset, ids[h], created[h].generation});
     }
     live_ += static_cast<int>(created.size()) - static_cast<int>(visible.size());
     return true;
@@ -197,8 +204,10 @@ class ExpandingHull {
   // The live facet nearest the origin (least offset), or -1.
   int nearest_facet() {
     while (!heap_.empty()) {
-      const int f = heap_.top().second;
-      if (facets_[f].alive) return f;
+      const Entry& top = heap_.top();
+      if (facets_[top.facet].alive && facets_[top.facet].generation == top.generation) {
+        return top.facet;
+      }
       heap_.pop();
     }
     return -1;
@@ -283,10 +292,18 @@ class ExpandingHull {
   }
 
   struct Link {
-    std::array<int, D - 2> key;  // the shared sub-ridge (the new point is implicit)
-    int facet;
-    int slot;
+    std::array<int, D - 2> key{};  // the shared sub-ridge (the new point is implicit)
+    int facet = -1;
+    int slot = 0;
+    int stamp = 0;  // insertion that wrote the entry
   };
+  static bool same_key(const std::array<int, D - 2>& a, const std::array<int, D - 2>& b) {
+    for (int j = 0; j < D - 2; ++j) {
+      if (a[j] != b[j]) return false;
+    }
+    return true;
+  }
+  int stamp_ = 0;
 
   double eps_;
   std::vector<int> visible_;
@@ -299,8 +316,17 @@ class ExpandingHull {
   std::vector<char> state_;
   Vec interior_ = Vec::Zero();
   int live_ = 0;
-  using Entry = std::pair<double, int>;
+  struct Entry {
+    double offset;
+    int facet;
+    int generation;
+    bool operator>(const Entry& other) const {
+      return offset != other.offset ? offset > other.offset : facet > other.facet;
+    }
+  };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap_;
+  std::vector<int> free_;
+  std::vector<int> ids_;
 };
 
 }  // namespace
@@ -312,7 +338,9 @@ PolytopeDepth<D> compute_polytope_depth(const SupportFunction<D>& support,
   using Vec = Eigen::Matrix<double, D, 1>;
   PolytopeDepth<D> result;
 
-  // Support points along ±e_k come first: they span the set whenever anything does.
+  // Support points along ±e_k come first: they span the set whenever anything does. Only a
+  // simplex is built from the candidates; inserting them all would build the whole hull, which
+  // the iteration below avoids.
   std::vector<Vec> candidates;
   double scale = 0.0;
   for (int k = 0; k < 2 * D; ++k) {
@@ -333,11 +361,6 @@ PolytopeDepth<D> compute_polytope_depth(const SupportFunction<D>& support,
     result.status = DepthStatus::kNotFullDimensional;
     result.rank = std::max(rank, 0);
     return result;
-  }
-  // Grow by the axis support points only (the seeds served to find a simplex): inserting every
-  // seed would build the whole hull, which the iteration below avoids.
-  for (int k = 0; k < 2 * D; ++k) {
-    if (!hull.insert_anywhere(candidates[k])) break;
   }
 
   result.upper_bound = std::numeric_limits<double>::infinity();

@@ -1,0 +1,119 @@
+#include "softgrasp/fem/neo_hookean.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <vector>
+
+#include "softgrasp/core/error.hpp"
+
+namespace softgrasp::fem {
+
+const char* to_string(MaterialModel model) {
+  switch (model) {
+    case MaterialModel::kLinear:
+      return "linear";
+    case MaterialModel::kNeoHookean:
+      return "neo-hookean";
+  }
+  return "unknown";
+}
+
+TetResponse tet_response(const Eigen::Matrix<double, 4, 3>& X, const Eigen::Matrix<double, 4, 3>& u,
+                         const ElasticMaterial& material, MaterialModel model, bool with_tangent) {
+  TetResponse r;
+  double volume = 0.0;
+  const Eigen::Matrix<double, 4, 3> g = shape_gradients(X, &volume);
+  Eigen::Matrix<double, 12, 1> ue;
+  for (int a = 0; a < 4; ++a) ue.segment<3>(3 * a) = u.row(a).transpose();
+  if (model == MaterialModel::kLinear) {
+    const Eigen::Matrix<double, 12, 12> K = tet_stiffness(X, material);
+    r.force = K * ue;
+    r.energy = 0.5 * ue.dot(r.force);
+    if (with_tangent) r.tangent = K;
+    return r;
+  }
+  const double lambda = material.lame_lambda();
+  const double mu = material.shear_modulus();
+  // deformation gradient F = I + ∇u, ∇u_ij = Σ_a u_a,i ∂_j N_a
+  const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + u.transpose() * g;
+  const double J = F.determinant();
+  if (!(J > 0.0) || !std::isfinite(J)) {
+    r.valid = false;
+    return r;
+  }
+  const double log_j = std::log(J);
+  const Eigen::Matrix3d Finv = F.inverse();
+  const Eigen::Matrix3d FinvT = Finv.transpose();
+  r.energy = volume * (0.5 * mu * ((F.transpose() * F).trace() - 3.0) - mu * log_j +
+                       0.5 * lambda * log_j * log_j);
+  const Eigen::Matrix3d P = mu * F + (lambda * log_j - mu) * FinvT;
+  // force_a = V P ∇N_a
+  for (int a = 0; a < 4; ++a) r.force.segment<3>(3 * a) = volume * P * g.row(a).transpose();
+  if (!with_tangent) return r;
+  // dP = μ dF + (μ − λ ln J) F⁻ᵀ dFᵀ F⁻ᵀ + λ tr(F⁻¹ dF) F⁻ᵀ, applied to dF = e_j ∇N_bᵀ
+  for (int b = 0; b < 4; ++b) {
+    for (int j = 0; j < 3; ++j) {
+      Eigen::Matrix3d dF = Eigen::Matrix3d::Zero();
+      dF.row(j) = g.row(b);
+      const Eigen::Matrix3d dP = mu * dF + (mu - lambda * log_j) * FinvT * dF.transpose() * FinvT +
+                                 lambda * (Finv * dF).trace() * FinvT;
+      for (int a = 0; a < 4; ++a) {
+        r.tangent.block<3, 1>(3 * a, 3 * b + j) = volume * dP * g.row(a).transpose();
+      }
+    }
+  }
+  return r;
+}
+
+BodyResponse compute_body_response(const TetMesh& mesh, const ElasticMaterial& material,
+                                   MaterialModel model, const Eigen::VectorXd& u,
+                                   bool with_tangent) {
+  validate(material, "compute_body_response: material");
+  const Eigen::Index n = 3 * mesh.num_nodes();
+  if (u.size() != n) {
+    throw InvalidInput(fmt::format(
+        "compute_body_response: u must have 3N = {} entries, got {}", n, u.size()));
+  }
+  BodyResponse out;
+  out.force = Eigen::VectorXd::Zero(n);
+  std::vector<Eigen::Triplet<double>> triplets;
+  if (with_tangent) triplets.reserve(static_cast<std::size_t>(mesh.num_tets()) * 144);
+  for (Eigen::Index t = 0; t < mesh.num_tets(); ++t) {
+    Eigen::Matrix<double, 4, 3> X;
+    Eigen::Matrix<double, 4, 3> ut;
+    for (int a = 0; a < 4; ++a) {
+      const int node = mesh.tets()(t, a);
+      X.row(a) = mesh.nodes().row(node);
+      ut.row(a) = u.segment<3>(3 * node).transpose();
+    }
+    const TetResponse r = tet_response(X, ut, material, model, with_tangent);
+    if (!r.valid) {
+      out.valid = false;
+      out.inverted_tet = t;
+      return out;
+    }
+    out.energy += r.energy;
+    for (int a = 0; a < 4; ++a) {
+      const int na = mesh.tets()(t, a);
+      out.force.segment<3>(3 * na) += r.force.segment<3>(3 * a);
+      if (!with_tangent) continue;
+      for (int b = 0; b < 4; ++b) {
+        const int nb = mesh.tets()(t, b);
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) {
+            triplets.emplace_back(3 * na + i, 3 * nb + j, r.tangent(3 * a + i, 3 * b + j));
+          }
+        }
+      }
+    }
+  }
+  if (with_tangent) {
+    out.tangent.resize(n, n);
+    out.tangent.setFromTriplets(triplets.begin(), triplets.end());
+  }
+  return out;
+}
+
+}  // namespace softgrasp::fem

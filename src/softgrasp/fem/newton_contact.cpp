@@ -1,0 +1,433 @@
+#include "softgrasp/fem/newton_contact.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <vector>
+
+#include "contact_patch_internal.hpp"
+#include "softgrasp/core/error.hpp"
+#include "sparse_cholesky.hpp"
+
+namespace softgrasp::fem {
+
+const char* to_string(ContactMethod method) {
+  switch (method) {
+    case ContactMethod::kActiveSet:
+      return "active_set";
+    case ContactMethod::kSmoothed:
+      return "smoothed";
+  }
+  return "unknown";
+}
+
+struct NewtonContactSolver::Impl {
+  TetMesh mesh;
+  ElasticMaterial material;
+  Eigen::SparseMatrix<double> K;  // linear stiffness: nodal normal stiffness k_i, area measure
+  std::vector<int> candidates;    // non-fixed boundary nodes
+  double length_scale = 0.0;
+  std::unique_ptr<LinearContactSolver> linear;  // initial guesses (built on first use)
+  Impl(TetMesh m, const ElasticMaterial& mat) : mesh(std::move(m)), material(mat) {}
+};
+
+NewtonContactSolver::NewtonContactSolver(TetMesh mesh, const ElasticMaterial& material)
+    : impl_(std::make_unique<Impl>(std::move(mesh), material)) {
+  validate(material, "NewtonContactSolver: material");
+  Impl& s = *impl_;
+  if (s.mesh.fixed_nodes().empty()) {
+    throw InvalidInput(fmt::format(
+        "NewtonContactSolver: the mesh has no fixed nodes ({} nodes); the body would be free to "
+        "move rigidly, fix its core",
+        s.mesh.num_nodes()));
+  }
+  s.K = assemble_stiffness(s.mesh, material);
+  for (int i : s.mesh.boundary_nodes()) {
+    if (!s.mesh.is_fixed(i)) s.candidates.push_back(i);
+  }
+  const Vec3 lo = s.mesh.nodes().colwise().minCoeff().transpose();
+  const Vec3 hi = s.mesh.nodes().colwise().maxCoeff().transpose();
+  s.length_scale = (hi - lo).norm();
+}
+
+NewtonContactSolver::~NewtonContactSolver() = default;
+NewtonContactSolver::NewtonContactSolver(NewtonContactSolver&&) noexcept = default;
+NewtonContactSolver& NewtonContactSolver::operator=(NewtonContactSolver&&) noexcept = default;
+const TetMesh& NewtonContactSolver::mesh() const { return impl_->mesh; }
+const ElasticMaterial& NewtonContactSolver::material() const { return impl_->material; }
+
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+// The reduced unknowns y of one Newton iteration: 3 per free node, 2 (the plane's tangents) per
+// node tied to the plane, and δ last; u = T y + u0.
+struct Reduction {
+  Eigen::SparseMatrix<double> T;  // 3N × ny
+  Eigen::VectorXd u0;             // 3N
+  Eigen::Index ny = 0;
+  Eigen::Index delta_index = 0;
+};
+
+Reduction make_reduction(const TetMesh& mesh, const std::vector<char>& tied, const Vec3& m,
+                         const Vec3& t1, const Vec3& t2, const Eigen::VectorXd& d_node) {
+  Reduction r;
+  const Eigen::Index n = mesh.num_nodes();
+  r.u0 = Eigen::VectorXd::Zero(3 * n);
+  Triplets trip;
+  Eigen::Index next = 0;
+  std::vector<Eigen::Index> tied_nodes;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (mesh.is_fixed(static_cast<int>(i))) continue;
+    if (tied[static_cast<std::size_t>(i)]) {
+      for (int k = 0; k < 3; ++k) {
+        trip.emplace_back(3 * i + k, next, t1(k));
+        trip.emplace_back(3 * i + k, next + 1, t2(k));
+      }
+      r.u0.segment<3>(3 * i) = -d_node(i) * m;
+      tied_nodes.push_back(i);
+      next += 2;
+    } else {
+      for (int k = 0; k < 3; ++k) trip.emplace_back(3 * i + k, next + k, 1.0);
+      next += 3;
+    }
+  }
+  r.delta_index = next;
+  for (Eigen::Index i : tied_nodes) {
+    for (int k = 0; k < 3; ++k) trip.emplace_back(3 * i + k, next, m(k));
+  }
+  r.ny = next + 1;
+  r.T.resize(3 * n, r.ny);
+  r.T.setFromTriplets(trip.begin(), trip.end());
+  return r;
+}
+
+// Lower triangle of a symmetric sparse matrix, for the Cholesky.
+Eigen::SparseMatrix<double> lower(const Eigen::SparseMatrix<double>& A) {
+  return A.triangularView<Eigen::Lower>();
+}
+
+struct Smooth {
+  double w, wg, wl;
+};
+// eq. (7): w = (g + l)/2 − √(((g − l)/2)² + ε) and its partial derivatives
+Smooth smoothed(double g, double l, double eps) {
+  const double h = 0.5 * (g - l);
+  const double root = std::sqrt(h * h + eps);
+  return {0.5 * (g + l) - root, 0.5 - 0.5 * h / root, 0.5 + 0.5 * h / root};
+}
+
+}  // namespace
+
+PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
+                                              const NewtonContactOptions& o) {
+  Impl& s = *impl_;
+  const auto t_start = std::chrono::steady_clock::now();
+  auto check = [](bool ok, const char* field, double value, const char* range) {
+    if (!ok) {
+      throw InvalidInput(
+          fmt::format("NewtonContactOptions.{}: must be {}, got {}", field, range, value));
+    }
+  };
+  check(std::isfinite(o.normal_force) && o.normal_force > 0.0, "normal_force", o.normal_force,
+        "> 0 (N)");
+  check(std::isfinite(o.friction_coefficient) && o.friction_coefficient >= 0.0,
+        "friction_coefficient", o.friction_coefficient, ">= 0");
+  check(std::isfinite(o.smoothing) && o.smoothing > 0.0 && o.smoothing <= 0.1, "smoothing",
+        o.smoothing, "in (0, 0.1]");
+  check(o.load_steps >= 1, "load_steps", o.load_steps, ">= 1");
+  check(o.max_iterations >= 1, "max_iterations", o.max_iterations, ">= 1");
+  check(std::isfinite(o.tolerance) && o.tolerance > 0.0 && o.tolerance <= 1e-3, "tolerance",
+        o.tolerance, "in (0, 1e-3]");
+  if (!plane.point.allFinite() || !plane.normal.allFinite() || !(plane.normal.norm() > 0.0)) {
+    throw InvalidInput(
+        "RigidPlane: point and normal must be finite and the normal non-zero; give the plane's "
+        "outward normal (from the object toward the finger)");
+  }
+  const Vec3 m = plane.normal.normalized();
+  Vec3 t1;
+  Vec3 t2;
+  internal::canonical_tangents(-m, &t1, &t2);
+  const TetMesh& mesh = s.mesh;
+  const Eigen::Index n = mesh.num_nodes();
+  const double F_total = o.normal_force;
+
+  // distances d_i = m·(X_i − p) and nodal normal stiffness k_i = mᵀK_ii m
+  Eigen::VectorXd d_node(n);
+  Eigen::VectorXd k_node(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    d_node(i) = m.dot(mesh.nodes().row(i).transpose() - plane.point);
+    k_node(i) = m.dot(Eigen::Matrix3d(s.K.block(3 * i, 3 * i, 3, 3)) * m);
+  }
+  const std::size_t nc = s.candidates.size();
+  double d_min = std::numeric_limits<double>::infinity();
+  for (int c : s.candidates) d_min = std::min(d_min, d_node(c));
+
+  PlaneContactResult result;
+  result.traction = Eigen::VectorXd::Zero(n);
+  result.in_contact.assign(static_cast<std::size_t>(n), 0);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * n);
+  double delta = 0.0;
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(n);  // per node (candidates only)
+  std::vector<char> tied(static_cast<std::size_t>(n), 0);
+  for (int c : s.candidates) {
+    if (d_node(c) <= d_min + 1e-9 * s.length_scale) tied[static_cast<std::size_t>(c)] = 1;
+  }
+  internal::SparseCholesky cholesky;
+  SolveStatus status = SolveStatus::kConverged;
+  double force_residual = 0.0;
+  const bool smooth = o.method == ContactMethod::kSmoothed;
+  // smoothed: ε = (smoothing · ℓ)², ℓ the approach; start from the approach of a point load
+  double ell = 0.0;
+  bool ell_frozen = false;
+
+  auto free_force_residual = [&](const Eigen::VectorXd& r) {
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!mesh.is_fixed(static_cast<int>(i))) worst = std::max(worst, r.segment<3>(3 * i).lpNorm<Eigen::Infinity>());
+    }
+    return worst;
+  };
+
+  // start the neo-Hookean solves from the linear elastic solution of the first load step (the
+  // condensed active-set solver: one factorization), which avoids the point load of a
+  // one-node active set crushing the elements under it
+  if (o.material_model == MaterialModel::kNeoHookean) {
+    if (!s.linear) s.linear = std::make_unique<LinearContactSolver>(s.mesh, s.material);
+    PlaneContactOptions lo;
+    lo.normal_force = F_total / o.load_steps;
+    const PlaneContactResult guess = s.linear->solve(plane, lo);
+    result.linear_solves += 1;
+    if (guess.status == SolveStatus::kConverged) {
+      for (Eigen::Index i = 0; i < n; ++i) u.segment<3>(3 * i) = guess.displacement.row(i).transpose();
+      delta = guess.approach;
+      for (int c : s.candidates) {
+        tied[static_cast<std::size_t>(c)] = guess.in_contact[static_cast<std::size_t>(c)];
+        lambda(c) = guess.traction(c);
+      }
+    }
+  }
+
+  for (int step = 1; step <= o.load_steps && status == SolveStatus::kConverged; ++step) {
+    const double F = F_total * step / o.load_steps;
+    const bool warm = o.material_model == MaterialModel::kNeoHookean;
+    if (smooth && step == 1 && !warm) {
+      int closest = s.candidates.front();
+      for (int c : s.candidates) {
+        if (d_node(c) < d_node(closest)) closest = c;
+      }
+      ell = F / k_node(closest);
+      for (int c : s.candidates) {
+        const double eps = std::pow(o.smoothing * ell, 2);
+        lambda(c) = k_node(c) * eps / std::max(d_node(c) - d_min, std::sqrt(eps));
+      }
+    }
+    ell_frozen = false;
+    std::set<std::vector<char>> seen;
+    bool cautious = false;
+    bool converged = false;
+    for (int it = 0; it < o.max_iterations; ++it) {
+      ++result.iterations;
+      // tie the active nodes to the plane (active set) or leave all free (smoothed)
+      std::vector<char> tie = smooth ? std::vector<char>(static_cast<std::size_t>(n), 0) : tied;
+      const Reduction red = make_reduction(mesh, tie, m, t1, t2, d_node);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (tie[static_cast<std::size_t>(i)]) {
+          u.segment<3>(3 * i) -= (m.dot(u.segment<3>(3 * i)) - (delta - d_node(i))) * m;
+        }
+      }
+      const BodyResponse body = compute_body_response(mesh, s.material, o.material_model, u, true);
+      if (!body.valid) {
+        status = SolveStatus::kInvertedElement;
+        break;
+      }
+      Eigen::VectorXd gap(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        gap(i) = m.dot(mesh.nodes().row(i).transpose() + u.segment<3>(3 * i) - plane.point) -
+                 delta;
+      }
+      Eigen::SparseMatrix<double> H = red.T.transpose() * body.tangent * red.T;
+      Eigen::VectorXd rhs(red.ny);
+      if (!smooth) {
+        // reactions on the tied nodes, residual of the reduced energy E(u) − Fδ
+        rhs = -(red.T.transpose() * body.force);
+        rhs(red.delta_index) += F;
+        for (int c : s.candidates) {
+          lambda(c) = tie[static_cast<std::size_t>(c)] ? m.dot(body.force.segment<3>(3 * c)) : 0.0;
+        }
+        force_residual = rhs.lpNorm<Eigen::Infinity>() / F;
+        if (force_residual < std::max(o.tolerance, 1e-4)) {
+          // equilibrium on this set: update it (primal–dual active set)
+          std::vector<char> next = tied;
+          std::vector<std::pair<double, int>> leaving;
+          std::vector<std::pair<double, int>> entering;
+          const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
+          for (int c : s.candidates) {
+            if (tied[static_cast<std::size_t>(c)] && lambda(c) <= 0.0) leaving.emplace_back(lambda(c), c);
+            if (!tied[static_cast<std::size_t>(c)] && gap(c) < -gap_tol) entering.emplace_back(gap(c), c);
+          }
+          std::sort(leaving.begin(), leaving.end());
+          std::sort(entering.begin(), entering.end());
+          if (cautious) {  // a repeated set: one node at a time
+            if (!leaving.empty()) leaving.resize(1), entering.clear();
+            else if (!entering.empty()) entering.resize(1);
+          }
+          for (const auto& e : leaving) next[static_cast<std::size_t>(e.second)] = 0;
+          for (const auto& e : entering) next[static_cast<std::size_t>(e.second)] = 1;
+          if (next == tied) {
+            if (force_residual < o.tolerance) {
+              converged = true;
+              break;
+            }
+          } else {
+            if (!seen.insert(tied).second) cautious = true;
+            if (std::find(next.begin(), next.end(), 1) == next.end()) {
+              status = SolveStatus::kSingularContact;
+              break;
+            }
+            tied.swap(next);
+            continue;  // re-tie and re-evaluate without a step
+          }
+        }
+      } else {
+        // eq. (7) at every candidate, linearised: springs c_i = k_i w_g / w_l to the plane
+        if (!ell_frozen && std::abs(delta) > 0.0) ell = std::abs(delta);
+        if (!(ell > 0.0)) ell = 1e-6 * s.length_scale;
+        const double eps = std::pow(o.smoothing * ell, 2);
+        Eigen::VectorXd r_u = body.force;
+        double sum_lambda = 0.0;
+        double w_max = 0.0;
+        Triplets springs;
+        rhs.setZero();
+        for (int c : s.candidates) {
+          r_u.segment<3>(3 * c) -= lambda(c) * m;
+          sum_lambda += lambda(c);
+          w_max = std::max(w_max, std::abs(smoothed(gap(c), lambda(c) / k_node(c), eps).w));
+        }
+        // y index of node c's first DoF: count free nodes before c
+        std::vector<Eigen::Index> first(static_cast<std::size_t>(n), -1);
+        Eigen::Index next_dof = 0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+          if (!mesh.is_fixed(static_cast<int>(i))) {
+            first[static_cast<std::size_t>(i)] = next_dof;
+            next_dof += 3;
+          }
+        }
+        const Eigen::Index D = red.delta_index;
+        Eigen::VectorXd r_y = red.T.transpose() * r_u;
+        rhs.head(D) = -r_y.head(D);
+        rhs(D) = F - sum_lambda;
+        std::vector<Smooth> ws(nc);
+        for (std::size_t ci = 0; ci < nc; ++ci) {
+          const int c = s.candidates[ci];
+          const Smooth w = smoothed(gap(c), lambda(c) / k_node(c), eps);
+          ws[ci] = w;
+          const double cc = k_node(c) * w.wg / w.wl;
+          const double q = k_node(c) * w.w / w.wl;
+          const Eigen::Index f0 = first[static_cast<std::size_t>(c)];
+          for (int a = 0; a < 3; ++a) {
+            rhs(f0 + a) -= q * m(a);
+            for (int b = 0; b < 3; ++b) springs.emplace_back(f0 + a, f0 + b, cc * m(a) * m(b));
+            springs.emplace_back(f0 + a, D, -cc * m(a));
+            springs.emplace_back(D, f0 + a, -cc * m(a));
+          }
+          springs.emplace_back(D, D, cc);
+          rhs(D) += q;
+        }
+        Eigen::SparseMatrix<double> S(red.ny, red.ny);
+        S.setFromTriplets(springs.begin(), springs.end());
+        H += S;
+        force_residual = std::max(free_force_residual(r_u), std::abs(F - sum_lambda)) / F;
+        const bool small = force_residual < o.tolerance && w_max < o.tolerance * ell;
+        if (small && ell_frozen) {
+          converged = true;
+          break;
+        }
+        if (force_residual < 1e-3 && std::abs(std::abs(delta) - ell) <= 1e-3 * ell) ell_frozen = true;
+        // Newton step (full; shortened only to keep every tet valid)
+        if (!cholesky.factorize(lower(H))) {
+          status = SolveStatus::kFactorizationFailed;
+          break;
+        }
+        ++result.linear_solves;
+        const Eigen::VectorXd dy = cholesky.solve(rhs);
+        const Eigen::VectorXd du = red.T * dy;
+        Eigen::VectorXd dlam = Eigen::VectorXd::Zero(n);
+        for (std::size_t ci = 0; ci < nc; ++ci) {
+          const int c = s.candidates[ci];
+          const double dg = m.dot(du.segment<3>(3 * c)) - dy(D);
+          dlam(c) = -(k_node(c) / ws[ci].wl) * (ws[ci].w + ws[ci].wg * dg);
+        }
+        double alpha = 1.0;
+        for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
+          const Eigen::VectorXd trial = u + alpha * du;
+          if (compute_body_response(mesh, s.material, o.material_model, trial, false).valid) break;
+        }
+        u += alpha * du;
+        delta += alpha * dy(D);
+        lambda += alpha * dlam;
+        continue;
+      }
+      // active set: Newton step on E(u) − Fδ with u tied, backtracking line search
+      if (!cholesky.factorize(lower(H))) {
+        status = SolveStatus::kFactorizationFailed;
+        break;
+      }
+      ++result.linear_solves;
+      const Eigen::VectorXd dy = cholesky.solve(rhs);
+      const Eigen::VectorXd du = red.T * dy;
+      const double pi0 = body.energy - F * delta;
+      const double slope = -rhs.dot(dy);
+      double alpha = 1.0;
+      bool accepted = false;
+      for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
+        const BodyResponse trial =
+            compute_body_response(mesh, s.material, o.material_model, u + alpha * du, false);
+        if (!trial.valid) continue;
+        const double pi = trial.energy - F * (delta + alpha * dy(red.delta_index));
+        if (pi <= pi0 + 1e-4 * alpha * slope + 1e-12 * std::abs(pi0)) {
+          accepted = true;
+          break;
+        }
+      }
+      if (!accepted) {
+        status = SolveStatus::kInvertedElement;
+        break;
+      }
+      u += alpha * du;
+      delta += alpha * dy(red.delta_index);
+    }
+    if (status == SolveStatus::kConverged && !converged) status = SolveStatus::kMaxIterations;
+  }
+
+  // outputs
+  result.status = status;
+  result.approach = delta;
+  result.residual = force_residual;
+  result.equilibrium_residual = force_residual;
+  result.displacement.resize(n, 3);
+  result.gap.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    result.displacement.row(i) = u.segment<3>(3 * i).transpose();
+    result.gap(i) =
+        m.dot(mesh.nodes().row(i).transpose() + u.segment<3>(3 * i) - plane.point) - delta;
+  }
+  for (int c : s.candidates) {
+    result.traction(c) = lambda(c);
+    const bool contact = smooth ? lambda(c) / k_node(c) > result.gap(c)
+                                : tied[static_cast<std::size_t>(c)] && lambda(c) > 0.0;
+    result.in_contact[static_cast<std::size_t>(c)] = contact ? 1 : 0;
+  }
+  if (status == SolveStatus::kConverged) {
+    internal::measure_patch(mesh, s.K, m, plane.point, o.friction_coefficient, F_total, &result);
+  }
+  result.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return result;
+}
+
+}  // namespace softgrasp::fem
