@@ -13,10 +13,29 @@ namespace {
 // Brute force beyond this many points is not attempted (GraspIt!'s L∞ space fails there).
 constexpr std::int64_t kBruteForceLimit = 20'000;
 
+// 2 contacts: the opposing pair on a 50 mm cube of REFERENCES §2 (force closure with soft
+// fingers, rank-deficient with point contacts); more: seeded random contacts on an ellipsoid.
 GraspWrenchSpace make_space(int contacts, bool soft, GwsType type) {
   const auto model = soft ? ContactModel::kSoftFinger : ContactModel::kPointWithFriction;
-  const auto list = testing::random_ellipsoid_contacts(contacts, model, 1234, 0.8);
+  auto list = testing::random_ellipsoid_contacts(contacts, model, 1234, 0.8);
+  if (contacts == 2) {
+    list.clear();
+    for (double side : {-1.0, 1.0}) {
+      const Vec3 p(0.025 * side, 0, 0);
+      const Vec3 n(-side, 0, 0);
+      list.push_back(soft ? Contact::soft_finger(p, n, 1.0, 0.002)
+                          : Contact::point_with_friction(p, n, 1.0));
+    }
+  }
   return GraspWrenchSpace(compute_contact_wrench_sets(Grasp(list, Vec3::Zero()), {}), type);
+}
+
+// Keeps a result alive. (benchmark 1.7's DoNotOptimize on a double lvalue uses a "+r,m" asm
+// operand that GCC 12 can route through an integer register, corrupting the value.)
+template <typename T>
+void keep(const T& result) {
+  benchmark::DoNotOptimize(&result);
+  benchmark::ClobberMemory();
 }
 
 void set_labels(benchmark::State& state, const GraspWrenchSpace& gws) {
@@ -28,7 +47,7 @@ void BM_Epsilon(benchmark::State& state, bool soft, GwsType type) {
   EpsilonResult r;
   for (auto _ : state) {
     r = compute_epsilon(gws);
-    benchmark::DoNotOptimize(r.epsilon);
+    keep(r);
   }
   set_labels(state, gws);
   state.counters["epsilon"] = r.epsilon;
@@ -46,7 +65,7 @@ void BM_EpsilonBruteForce(benchmark::State& state, bool soft, GwsType type) {
   EpsilonResult r;
   for (auto _ : state) {
     r = compute_epsilon_brute_force(gws, kBruteForceLimit);
-    benchmark::DoNotOptimize(r.epsilon);
+    keep(r);
   }
   set_labels(state, gws);
   state.counters["epsilon"] = r.epsilon;
@@ -57,7 +76,7 @@ void BM_Volume(benchmark::State& state, bool soft, GwsType type) {
   VolumeResult r;
   for (auto _ : state) {
     r = compute_volume(gws);
-    benchmark::DoNotOptimize(r.volume);
+    keep(r);
   }
   set_labels(state, gws);
   state.counters["volume"] = r.volume ? *r.volume : -1.0;
@@ -75,7 +94,7 @@ void BM_VolumeBruteForce(benchmark::State& state, bool soft, GwsType type) {
   VolumeResult r;
   for (auto _ : state) {
     r = compute_volume_brute_force(gws, kBruteForceLimit);
-    benchmark::DoNotOptimize(r.volume);
+    keep(r);
   }
   set_labels(state, gws);
   state.counters["volume"] = r.volume ? *r.volume : -1.0;

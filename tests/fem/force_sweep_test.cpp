@@ -43,11 +43,12 @@ TEST(FemForceSweep, PadFlatGivesMoreTorqueThanRound) {
     const ForceSweep& s = sweeps.back();
     ASSERT_TRUE(s.all_converged()) << to_string(loc);
     for (const ForceSweepPoint& p : s.points) {
-      std::printf("%s (%ld nodes): F %.2f N  a %.3f mm  tau_max %.3f N mm  e_z %.3f mm  %d it  "
-                  "%d solves  %.2f s\n",
-                  to_string(loc), static_cast<long>(solver.mesh().num_nodes()), p.normal_force,
-                  1e3 * p.contact_radius, 1e3 * p.max_torque, 1e3 * p.e_z, p.iterations,
-                  p.linear_solves, p.solve_seconds);
+      std::printf(
+          "%s (%ld nodes): F %.2f N  a %.3f mm  tau_max %.3f N mm  e_z %.3f mm  %d it  "
+          "%d solves  %.2f s\n",
+          to_string(loc), static_cast<long>(solver.mesh().num_nodes()), p.normal_force,
+          1e3 * p.contact_radius, 1e3 * p.max_torque, 1e3 * p.e_z, p.iterations, p.linear_solves,
+          p.solve_seconds);
     }
     // e_z non-decreasing with f_n, Σλ = F at every point
     for (std::size_t i = 1; i < s.points.size(); ++i) {
@@ -72,8 +73,7 @@ TEST(FemForceSweep, RejectsBadForcesAndReportsStatusPerPoint) {
   top.normal = Vec3::UnitZ();
   PlaneContactOptions options;
   expect_invalid([&] { sweep_forces(solver, top, {}, options); }, {"sweep_forces", "empty"});
-  expect_invalid([&] { sweep_forces(solver, top, {1.0, -2.0}, options); },
-                 {"forces[1]", "-2"});
+  expect_invalid([&] { sweep_forces(solver, top, {1.0, -2.0}, options); }, {"forces[1]", "-2"});
   options.max_iterations = 1;  // cannot converge: a status per point, not an exception
   const ForceSweep s = sweep_forces(solver, top, {0.5, 1.0}, options);
   ASSERT_EQ(s.points.size(), 2U);

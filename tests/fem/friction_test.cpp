@@ -48,7 +48,8 @@ TEST(FemFriction, RotationAboutTheCopAndFarAway) {
   const std::vector<FrictionSample> samples = sample_limit_surface(solver.mesh(), r, cors, mu);
   ASSERT_EQ(samples.size(), cors.size());
   for (const FrictionSample& s : samples) {
-    const double e = std::pow(s.force.norm() / (mu * force), 2) + std::pow(s.torque / p.max_torque, 2);
+    const double e =
+        std::pow(s.force.norm() / (mu * force), 2) + std::pow(s.torque / p.max_torque, 2);
     std::printf("COR %.2f a: f_t %.4f muF, tau %.4f tau_max, ellipse %.4f\n",
                 (s.center_of_rotation - p.pressure_center).norm() / p.contact_radius,
                 s.force.norm() / (mu * force), s.torque / p.max_torque, e);

@@ -75,9 +75,11 @@ TEST(FemNeoHookean, ZeroAtRestAndUnderRigidMotions) {
 TEST(FemNeoHookean, BodyResponseAssemblesAndMatchesLinearAtRest) {
   const TetMesh mesh = testing::unit_cube();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3 * mesh.num_nodes());
-  const BodyResponse nh = compute_body_response(mesh, kMaterial, MaterialModel::kNeoHookean, zero, true);
+  const BodyResponse nh =
+      compute_body_response(mesh, kMaterial, MaterialModel::kNeoHookean, zero, true);
   const Eigen::SparseMatrix<double> K = assemble_stiffness(mesh, kMaterial);
-  EXPECT_LT((Eigen::MatrixXd(nh.tangent) - Eigen::MatrixXd(K)).norm(), 1e-9 * Eigen::MatrixXd(K).norm());
+  EXPECT_LT((Eigen::MatrixXd(nh.tangent) - Eigen::MatrixXd(K)).norm(),
+            1e-9 * Eigen::MatrixXd(K).norm());
   EXPECT_LT(nh.force.norm(), 1e-9);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * mesh.num_nodes());
   u(3 * 7 + 2) = 0.05;
@@ -85,7 +87,9 @@ TEST(FemNeoHookean, BodyResponseAssemblesAndMatchesLinearAtRest) {
   EXPECT_LT((lin.force - K * u).norm(), 1e-9 * (K * u).norm());
   EXPECT_NEAR(lin.energy, 0.5 * u.dot(K * u), 1e-12 * lin.energy);
   testing::expect_invalid(
-      [&] { compute_body_response(mesh, kMaterial, MaterialModel::kLinear, Eigen::VectorXd(3), false); },
+      [&] {
+        compute_body_response(mesh, kMaterial, MaterialModel::kLinear, Eigen::VectorXd(3), false);
+      },
       {"compute_body_response", "24"});
   EXPECT_STREQ(to_string(MaterialModel::kNeoHookean), "neo-hookean");
 }

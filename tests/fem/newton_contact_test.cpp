@@ -34,11 +34,11 @@ TetMesh coarse_mesh(double force, double across = 3.0) {
 }
 
 void print(const char* what, const PlaneContactResult& r) {
-  std::printf("%s: %s, %d iterations, %d factorizations, residual %.1e, delta %.5f mm, "
-              "a %.4f mm, %zu contact nodes, tau_max %.4e N m, %.2f s\n",
-              what, to_string(r.status), r.iterations, r.linear_solves, r.residual,
-              1e3 * r.approach, 1e3 * r.patch.contact_radius, r.patch.nodes.size(),
-              r.patch.max_torque, r.solve_seconds);
+  std::printf(
+      "%s: %s, %d iterations, %d factorizations, residual %.1e, delta %.5f mm, "
+      "a %.4f mm, %zu contact nodes, tau_max %.4e N m, %.2f s\n",
+      what, to_string(r.status), r.iterations, r.linear_solves, r.residual, 1e3 * r.approach,
+      1e3 * r.patch.contact_radius, r.patch.nodes.size(), r.patch.max_torque, r.solve_seconds);
 }
 
 TEST(FemNewtonContact, LinearActiveSetReproducesTheCondensedSolver) {

@@ -31,11 +31,12 @@ TEST(FemPadFingertip, SitesHaveTheDocumentedCurvatures) {
   EXPECT_NEAR(flat.radius_across, 0.011 * 0.011 / 0.008, 1e-12);
   EXPECT_LT((flat.point - Vec3(0, 0, -0.008)).norm(), 1e-15);
   for (const PadContactSite* s : {&flat, &mid, &round}) {
-    std::printf("%s: theta %.1f deg, point (%.3f, %.3f, %.3f) mm, rho1 %.3f mm, rho2 %.3f mm, "
-                "R_e %.3f mm\n",
-                to_string(s->location), s->angle * 180 / 3.141592653589793, 1e3 * s->point.x(),
-                1e3 * s->point.y(), 1e3 * s->point.z(), 1e3 * s->radius_along,
-                1e3 * s->radius_across, 1e3 * s->effective_radius);
+    std::printf(
+        "%s: theta %.1f deg, point (%.3f, %.3f, %.3f) mm, rho1 %.3f mm, rho2 %.3f mm, "
+        "R_e %.3f mm\n",
+        to_string(s->location), s->angle * 180 / 3.141592653589793, 1e3 * s->point.x(),
+        1e3 * s->point.y(), 1e3 * s->point.z(), 1e3 * s->radius_along, 1e3 * s->radius_across,
+        1e3 * s->effective_radius);
     // on the outer ellipsoid, normal = normalised gradient, plane tangent and facing the finger
     EXPECT_NEAR(ellipsoid(s->point, 0.024, 0.011, 0.008), 1.0, 1e-12);
     const Vec3 grad(s->point.x() / (0.024 * 0.024), 0.0, s->point.z() / (0.008 * 0.008));
@@ -120,13 +121,14 @@ TEST(FemPadFingertip, LowForceContactAgainstHertzAtEachLocation) {
     ASSERT_EQ(r.status, SolveStatus::kConverged) << to_string(loc);
     const HertzContact hz = hertz_sphere_on_plane(site.effective_radius, material.youngs_modulus,
                                                   material.poissons_ratio, force);
-    std::printf("%s: %ld nodes, %zu contact, a %.4f mm vs Hertz %.4f (%+.1f %%), tau/mu %+.1f %%, "
-                "%.2f s + %.2f s\n",
-                to_string(loc), static_cast<long>(solver.mesh().num_nodes()), r.patch.nodes.size(),
-                1e3 * r.patch.contact_radius, 1e3 * hz.contact_radius,
-                100 * (r.patch.contact_radius / hz.contact_radius - 1),
-                100 * (r.patch.max_torque / hz.max_torque_per_mu - 1),
-                solver.factorization_seconds(), r.solve_seconds);
+    std::printf(
+        "%s: %ld nodes, %zu contact, a %.4f mm vs Hertz %.4f (%+.1f %%), tau/mu %+.1f %%, "
+        "%.2f s + %.2f s\n",
+        to_string(loc), static_cast<long>(solver.mesh().num_nodes()), r.patch.nodes.size(),
+        1e3 * r.patch.contact_radius, 1e3 * hz.contact_radius,
+        100 * (r.patch.contact_radius / hz.contact_radius - 1),
+        100 * (r.patch.max_torque / hz.max_torque_per_mu - 1), solver.factorization_seconds(),
+        r.solve_seconds);
     // √(ab) of the elliptical patch against the equivalent-radius circle; measured −1 to −3 %
     EXPECT_NEAR(r.patch.contact_radius / hz.contact_radius, 1.0, 0.05) << to_string(loc);
   }

@@ -15,11 +15,11 @@ struct ForceSweepPoint {
   double normal_force = 0.0;  ///< prescribed f_n = Σλ_i (N)
   SolveStatus status = SolveStatus::kMaxIterations;
   int iterations = 0;
-  double residual = 0.0;        ///< complementarity residual of the solve
-  double approach = 0.0;        ///< δ (m)
-  double contact_area = 0.0;    ///< m²
-  double contact_radius = 0.0;  ///< √(area/π) (m)
-  double peak_pressure = 0.0;   ///< Pa (noisy, see ContactPatch)
+  double residual = 0.0;                ///< complementarity residual of the solve
+  double approach = 0.0;                ///< δ (m)
+  double contact_area = 0.0;            ///< m²
+  double contact_radius = 0.0;          ///< √(area/π) (m)
+  double peak_pressure = 0.0;           ///< Pa (noisy, see ContactPatch)
   Vec3 pressure_center = Vec3::Zero();  ///< COP (m)
   double max_torque = 0.0;              ///< τ_max (N·m) about the COP
   double e_z = 0.0;                     ///< τ_max / (μ f_n) (m), paper eq. 3

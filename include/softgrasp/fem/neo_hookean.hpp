@@ -40,10 +40,10 @@ TetResponse tet_response(const Eigen::Matrix<double, 4, 3>& X, const Eigen::Matr
 
 /// The whole body's response to the displacement u (3N, DoF 3·node + axis).
 struct BodyResponse {
-  bool valid = true;        ///< false when some tet is inverted (then only `inverted_tet` is set)
+  bool valid = true;  ///< false when some tet is inverted (then only `inverted_tet` is set)
   Eigen::Index inverted_tet = -1;
-  double energy = 0.0;      ///< J
-  Eigen::VectorXd force;    ///< 3N internal forces (N), the energy gradient
+  double energy = 0.0;                  ///< J
+  Eigen::VectorXd force;                ///< 3N internal forces (N), the energy gradient
   Eigen::SparseMatrix<double> tangent;  ///< 3N×3N (N/m), empty unless requested
 };
 

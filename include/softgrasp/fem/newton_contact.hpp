@@ -42,8 +42,8 @@ struct NewtonContactOptions {
   /// The force is applied in this many equal increments, each solved from the previous one
   /// (≥ 1; large neo-Hookean loads from rest need a few).
   int load_steps = 1;
-  int max_iterations = 60;   ///< Newton iterations per load step, ≥ 1
-  double tolerance = 1e-9;   ///< on the force residual relative to F, in (0, 1e-3]
+  int max_iterations = 60;  ///< Newton iterations per load step, ≥ 1
+  double tolerance = 1e-9;  ///< on the force residual relative to F, in (0, 1e-3]
 };
 
 /// Deformable fingertip (fixed nodes held) pressed on rigid planes, solved by Newton's method.

@@ -17,11 +17,11 @@
 /// | location | θ | along the finger ρ₁ | across ρ₂ | √(ρ₁ρ₂) |
 /// |---|---|---|---|---|
 /// | flat | 0° | 72.0 mm | 15.1 mm | 33.0 mm |
-/// | intermediate | 35° | 10.4 mm | 11.8 mm | 11.1 mm |
-/// | round | 65° | 3.46 mm | 8.93 mm | 5.56 mm |
+/// | intermediate | 35° | 10.4 mm | 7.94 mm | 9.09 mm |
+/// | round | 65° | 3.46 mm | 5.50 mm | 4.36 mm |
 ///
-/// (ρ₁ = A²C²/(A² sin²θ + C² cos²θ)^{3/2}, ρ₂ = |∇F| B²/2 with F the ellipsoid's implicit
-/// function; pad_contact_site returns them for any options.)
+/// (with D = √(A² sin²θ + C² cos²θ): ρ₁ = A²C²/D³, ρ₂ = B²/D; pad_contact_site returns them for
+/// any options.)
 
 #include <string>
 
@@ -57,7 +57,7 @@ struct PadFingertipOptions {
   /// Expected contact radius a (m) at the location; sets the element size there. 0: the Hertz
   /// estimate for `expected_force`, `material` and the location's radius √(ρ₁ρ₂).
   double contact_radius = 0.0;
-  double expected_force = 1.0;  ///< F (N) for the Hertz estimate, > 0
+  double expected_force = 1.0;           ///< F (N) for the Hertz estimate, > 0
   ElasticMaterial material{0.8e6, 0.3};  ///< for the estimate only; the paper's pad: 0.8 MPa
   /// Longest tet edge in the contact zone ≤ a / elements_across_contact, in [1, 200].
   double elements_across_contact = 5.0;
@@ -70,12 +70,12 @@ struct PadFingertipOptions {
 /// A contact location on the pad's outer surface (undeformed, finger frame).
 struct PadContactSite {
   PadLocation location = PadLocation::kFlat;
-  double angle = 0.0;               ///< θ (rad), the normal's tilt from −z toward +x
-  Vec3 point = Vec3::Zero();        ///< contact point on the outer surface (m)
-  Vec3 normal = -Vec3::UnitZ();     ///< outward unit surface normal at the point
-  double radius_along = 0.0;        ///< ρ₁ (m): principal radius in the x–z plane
-  double radius_across = 0.0;       ///< ρ₂ (m): principal radius along y
-  double effective_radius = 0.0;    ///< √(ρ₁ρ₂) (m), Hertz's equivalent radius
+  double angle = 0.0;             ///< θ (rad), the normal's tilt from −z toward +x
+  Vec3 point = Vec3::Zero();      ///< contact point on the outer surface (m)
+  Vec3 normal = -Vec3::UnitZ();   ///< outward unit surface normal at the point
+  double radius_along = 0.0;      ///< ρ₁ (m): principal radius in the x–z plane
+  double radius_across = 0.0;     ///< ρ₂ (m): principal radius along y
+  double effective_radius = 0.0;  ///< √(ρ₁ρ₂) (m), Hertz's equivalent radius
   /// The rigid plane tangent at the point, outward normal m = −normal (toward the finger),
   /// ready for LinearContactSolver::solve.
   RigidPlane plane;

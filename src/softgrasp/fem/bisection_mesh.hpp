@@ -78,8 +78,8 @@ class BisectionMesh {
     for (int k = 0; k <= cells[2]; ++k) {
       for (int j = 0; j <= cells[1]; ++j) {
         for (int i = 0; i <= cells[0]; ++i) {
-          grid.push_back(add_vertex(origin + Vec3(cell_size.x() * i, cell_size.y() * j,
-                                                  cell_size.z() * k)));
+          grid.push_back(
+              add_vertex(origin + Vec3(cell_size.x() * i, cell_size.y() * j, cell_size.z() * k)));
         }
       }
     }
@@ -134,8 +134,7 @@ class BisectionMesh {
       tets.swap(next);
       if (!refined) break;
       for (int closure = 0;; ++closure) {
-        SOFTGRASP_CHECK(closure < 400,
-                        std::string(what) + " conformity closure did not terminate");
+        SOFTGRASP_CHECK(closure < 400, std::string(what) + " conformity closure did not terminate");
         next.clear();
         bool changed = false;
         for (const TaggedTet& t : tets) {

@@ -17,8 +17,8 @@ bool ForceSweep::all_converged() const {
 
 std::vector<double> evenly_spaced_forces(double f0, double f1, int count) {
   if (!std::isfinite(f0) || !std::isfinite(f1) || !(f0 > 0.0) || !(f1 >= f0)) {
-    throw InvalidInput(fmt::format(
-        "evenly_spaced_forces: need 0 < f0 <= f1 (N), got f0 = {}, f1 = {}", f0, f1));
+    throw InvalidInput(
+        fmt::format("evenly_spaced_forces: need 0 < f0 <= f1 (N), got f0 = {}, f1 = {}", f0, f1));
   }
   if (count < 1 || (count == 1 && f1 != f0)) {
     throw InvalidInput(fmt::format(

@@ -23,9 +23,9 @@ FrictionSample compute_rotation_friction(const TetMesh& mesh, const PlaneContact
     throw InvalidInput("compute_rotation_friction: the centre of rotation must be finite");
   }
   if (result.displacement.rows() != mesh.num_nodes()) {
-    throw InvalidInput(fmt::format(
-        "compute_rotation_friction: the result has {} nodes, the mesh {}",
-        result.displacement.rows(), mesh.num_nodes()));
+    throw InvalidInput(
+        fmt::format("compute_rotation_friction: the result has {} nodes, the mesh {}",
+                    result.displacement.rows(), mesh.num_nodes()));
   }
   const ContactPatch& p = result.patch;
   const Vec3 n = p.tangent1.cross(p.tangent2);

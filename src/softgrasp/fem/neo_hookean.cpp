@@ -73,8 +73,8 @@ BodyResponse compute_body_response(const TetMesh& mesh, const ElasticMaterial& m
   validate(material, "compute_body_response: material");
   const Eigen::Index n = 3 * mesh.num_nodes();
   if (u.size() != n) {
-    throw InvalidInput(fmt::format(
-        "compute_body_response: u must have 3N = {} entries, got {}", n, u.size()));
+    throw InvalidInput(
+        fmt::format("compute_body_response: u must have 3N = {} entries, got {}", n, u.size()));
   }
   BodyResponse out;
   out.force = Eigen::VectorXd::Zero(n);

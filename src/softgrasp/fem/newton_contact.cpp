@@ -188,7 +188,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   auto free_force_residual = [&](const Eigen::VectorXd& r) {
     double worst = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (!mesh.is_fixed(static_cast<int>(i))) worst = std::max(worst, r.segment<3>(3 * i).lpNorm<Eigen::Infinity>());
+      if (!mesh.is_fixed(static_cast<int>(i)))
+        worst = std::max(worst, r.segment<3>(3 * i).lpNorm<Eigen::Infinity>());
     }
     return worst;
   };
@@ -203,7 +204,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
     const PlaneContactResult guess = s.linear->solve(plane, lo);
     result.linear_solves += 1;
     if (guess.status == SolveStatus::kConverged) {
-      for (Eigen::Index i = 0; i < n; ++i) u.segment<3>(3 * i) = guess.displacement.row(i).transpose();
+      for (Eigen::Index i = 0; i < n; ++i)
+        u.segment<3>(3 * i) = guess.displacement.row(i).transpose();
       delta = guess.approach;
       for (int c : s.candidates) {
         tied[static_cast<std::size_t>(c)] = guess.in_contact[static_cast<std::size_t>(c)];
@@ -247,8 +249,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
       }
       Eigen::VectorXd gap(n);
       for (Eigen::Index i = 0; i < n; ++i) {
-        gap(i) = m.dot(mesh.nodes().row(i).transpose() + u.segment<3>(3 * i) - plane.point) -
-                 delta;
+        gap(i) = m.dot(mesh.nodes().row(i).transpose() + u.segment<3>(3 * i) - plane.point) - delta;
       }
       Eigen::SparseMatrix<double> H = red.T.transpose() * body.tangent * red.T;
       Eigen::VectorXd rhs(red.ny);
@@ -267,14 +268,18 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
           std::vector<std::pair<double, int>> entering;
           const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
           for (int c : s.candidates) {
-            if (tied[static_cast<std::size_t>(c)] && lambda(c) <= 0.0) leaving.emplace_back(lambda(c), c);
-            if (!tied[static_cast<std::size_t>(c)] && gap(c) < -gap_tol) entering.emplace_back(gap(c), c);
+            if (tied[static_cast<std::size_t>(c)] && lambda(c) <= 0.0)
+              leaving.emplace_back(lambda(c), c);
+            if (!tied[static_cast<std::size_t>(c)] && gap(c) < -gap_tol)
+              entering.emplace_back(gap(c), c);
           }
           std::sort(leaving.begin(), leaving.end());
           std::sort(entering.begin(), entering.end());
           if (cautious) {  // a repeated set: one node at a time
-            if (!leaving.empty()) leaving.resize(1), entering.clear();
-            else if (!entering.empty()) entering.resize(1);
+            if (!leaving.empty())
+              leaving.resize(1), entering.clear();
+            else if (!entering.empty())
+              entering.resize(1);
           }
           for (const auto& e : leaving) next[static_cast<std::size_t>(e.second)] = 0;
           for (const auto& e : entering) next[static_cast<std::size_t>(e.second)] = 1;
@@ -347,7 +352,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
           converged = true;
           break;
         }
-        if (force_residual < 1e-3 && std::abs(std::abs(delta) - ell) <= 1e-3 * ell) ell_frozen = true;
+        if (force_residual < 1e-3 && std::abs(std::abs(delta) - ell) <= 1e-3 * ell)
+          ell_frozen = true;
         // Newton step (full; shortened only to keep every tet valid)
         if (!cholesky.factorize(lower(H))) {
           status = SolveStatus::kFactorizationFailed;

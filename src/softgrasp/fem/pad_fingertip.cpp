@@ -33,8 +33,8 @@ void validate(const PadFingertipOptions& o) {
                "in (0, min(length, half_width, depth)) (m)");
   check_option(std::isfinite(o.base_angle) && o.base_angle >= 0.0 && o.base_angle < 90.0,
                "base_angle", o.base_angle, "in [0, 90) (deg)");
-  check_option(std::isfinite(o.tip_angle) && o.tip_angle > 90.0 && o.tip_angle < 150.0,
-               "tip_angle", o.tip_angle, "in (90, 150) (deg)");
+  check_option(std::isfinite(o.tip_angle) && o.tip_angle > 90.0 && o.tip_angle < 150.0, "tip_angle",
+               o.tip_angle, "in (90, 150) (deg)");
   check_option(std::isfinite(o.side_angle) && o.side_angle > 0.0 && o.side_angle < 80.0,
                "side_angle", o.side_angle, "in (0, 80) (deg)");
   for (const auto& [name, v] : {std::pair{"flat_angle", o.flat_angle},
@@ -157,12 +157,11 @@ TetMesh make_pad_fingertip(const PadFingertipOptions& o) {
   const double beta_max = o.side_angle * kDeg;
 
   // element size in the contact zone from the expected contact radius
-  const double a =
-      o.contact_radius > 0.0
-          ? o.contact_radius
-          : hertz_sphere_on_plane(site.effective_radius, o.material.youngs_modulus,
-                                  o.material.poissons_ratio, o.expected_force)
-                .contact_radius;
+  const double a = o.contact_radius > 0.0
+                       ? o.contact_radius
+                       : hertz_sphere_on_plane(site.effective_radius, o.material.youngs_modulus,
+                                               o.material.poissons_ratio, o.expected_force)
+                             .contact_radius;
   const double h_contact = a / o.elements_across_contact;
   const double h_max = o.max_element_size > 0.0 ? o.max_element_size : h;
   const double r_fine = o.fine_zone_factor * a;

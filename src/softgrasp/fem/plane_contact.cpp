@@ -10,8 +10,8 @@
 #include <set>
 #include <unordered_map>
 
-#include "softgrasp/core/error.hpp"
 #include "contact_patch_internal.hpp"
+#include "softgrasp/core/error.hpp"
 #include "sparse_cholesky.hpp"
 
 namespace softgrasp::fem {
@@ -144,9 +144,7 @@ const Eigen::SparseMatrix<double>& LinearContactSolver::stiffness() const { retu
 double LinearContactSolver::factorization_seconds() const { return impl_->factor_seconds; }
 const char* LinearContactSolver::sparse_solver_name() { return internal::SparseCholesky::name(); }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 // Canonical tangents of REFERENCES §1 for the contact normal n.
 void internal::canonical_tangents(const Vec3& n, Vec3* t1, Vec3* t2) {
@@ -240,8 +238,7 @@ void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K, co
   for (int node : p.nodes) arm += r.traction(node) * in_plane(node).norm();
   p.max_torque = mu * arm;
   p.torsional_friction = p.max_torque / F;
-  p.e_z = mu > 0.0 ? p.max_torque / (mu * F)
-                                             : 0.0;
+  p.e_z = mu > 0.0 ? p.max_torque / (mu * F) : 0.0;
   // convex boundary
   std::vector<Eigen::Vector2d> pts;
   for (int node : p.nodes) pts.push_back(in_plane(node));
@@ -284,7 +281,7 @@ void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K, co
     if (lumped(node) > 0.0)
       p.peak_pressure = std::max(p.peak_pressure, r.traction(node) / lumped(node));
   }
-  }
+}
 
 }  // namespace internal
 

@@ -64,7 +64,8 @@ TetMesh make_sphere_fingertip(const SphereFingertipOptions& o) {
   // Kuhn lattice of [−1,1]²×[−1,0], cells of size 1/2, refined by conforming bisection until
   // every tet's longest edge meets the target size at its corner nearest the pole
   const double radius = o.radius;
-  internal::BisectionMesh mesh([radius](const Vec3& ref) -> Vec3 { return radius * cube_to_ball(ref); });
+  internal::BisectionMesh mesh(
+      [radius](const Vec3& ref) -> Vec3 { return radius * cube_to_ball(ref); });
   std::vector<internal::TaggedTet> tets =
       mesh.kuhn_lattice(Vec3(-1.0, -1.0, -1.0), {4, 4, 2}, Vec3(0.5, 0.5, 0.5));
   mesh.refine(tets, target, "sphere fingertip");
