@@ -19,15 +19,18 @@ def main(path):
             continue
         entry["brute" if brute else "ours"] = b["real_time"]
         entry["points"] = b.get("points")
-    print("| metric | grasp | contacts | generating points | ours (ms) | brute force (ms) | speed-up |")
-    print("|---|---|---:|---:|---:|---:|---:|")
+        if not brute:
+            value = b.get("epsilon", b.get("volume"))
+            entry["value"] = "null (over budget)" if value == -1 else f"{value:.6g}"
+    print("| metric | grasp | contacts | generating points | value | ours (ms) | brute force (ms) | speed-up |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
     for (metric, case, n), e in sorted(rows.items()):
         ours = e.get("ours")
         brute = e.get("brute")
         pts = e.get("points")
         fmt = lambda v: "—" if v is None else f"{v:.3g}"
         ratio = f"{brute / ours:.3g}×" if ours and brute else ("brute force intractable" if brute is None and "brute" in e else "—")
-        print(f"| {metric} | {case} | {n} | {int(pts) if pts else '—'} | {fmt(ours)} | {fmt(brute)} | {ratio} |")
+        print(f"| {metric} | {case} | {n} | {int(pts) if pts else '—'} | {e.get('value', '—')} | {fmt(ours)} | {fmt(brute)} | {ratio} |")
 
 
 if __name__ == "__main__":

@@ -195,13 +195,20 @@ class ExpandingHull {
     for (size_t h = 0; h < created.size(); ++h) {
       created[h].generation = facets_[ids[h]].generation;
       facets_[ids[h]] = created[h];
-      heap_.push({created[h].offset, ids[h], created[h].generation});
+      // A facet beyond the best upper bound on the depth can never be the nearest one at the
+      // end (some facet always lies at or below the depth), so it need not be queued.
+      if (created[h].offset <= heap_cutoff_) {
+        heap_.push({created[h].offset, ids[h], created[h].generation});
+      }
     }
     live_ += static_cast<int>(created.size()) - static_cast<int>(visible.size());
     return true;
   }
 
   // The live facet nearest the origin (least offset), or -1.
+  /// Facets with a larger offset are not queued (see insert_from).
+  void set_heap_cutoff(double cutoff) { heap_cutoff_ = cutoff; }
+
   int nearest_facet() {
     while (!heap_.empty()) {
       const Entry& top = heap_.top();
@@ -327,6 +334,7 @@ class ExpandingHull {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap_;
   std::vector<int> free_;
   std::vector<int> ids_;
+  double heap_cutoff_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace
@@ -375,7 +383,10 @@ PolytopeDepth<D> compute_polytope_depth(const SupportFunction<D>& support,
     result.direction = facet.normal;
     result.vertices = hull.vertex_count();
     result.facets = hull.facet_count();
-    if (h < result.upper_bound) result.upper_bound = h;
+    if (h < result.upper_bound) {
+      result.upper_bound = h;
+      hull.set_heap_cutoff(h + result.tolerance);
+    }
     // Supporting facet (exact), or a direction in which the set does not reach past the
     // origin (the origin is not interior: no need to go on).
     if (h - facet.offset <= result.tolerance || h <= result.tolerance) {
