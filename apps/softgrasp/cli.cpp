@@ -8,7 +8,9 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "contact_command.hpp"
 #include "quality_command.hpp"
+#include "reproduce_command.hpp"
 #include "softgrasp/core/error.hpp"
 
 namespace softgrasp::cli {
@@ -76,6 +78,12 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->capture_default_str();
   quality_cmd->add_flag("--json", quality.json, "print one JSON object");
 
+  ContactArgs contact;
+  CLI::App* contact_cmd = add_contact_subcommand(app, contact);
+
+  ReproduceArgs reproduce;
+  CLI::App* reproduce_cmd = add_reproduce_subcommand(app, reproduce);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -93,6 +101,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       }
       return run_quality(quality, out);
     }
+    if (*contact_cmd) return run_contact(contact, out, err);
+    if (*reproduce_cmd) return run_reproduce(reproduce, out, err);
   } catch (const InvalidInput& e) {
     fmt::print(err, "softgrasp: {}\n", e.what());
     return kExitInvalidInput;

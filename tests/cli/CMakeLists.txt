@@ -1,4 +1,5 @@
-softgrasp_add_test(test_cli quality_command_test.cpp)
+softgrasp_add_test(test_cli quality_command_test.cpp contact_command_test.cpp
+                   reproduce_command_test.cpp)
 target_link_libraries(test_cli PRIVATE softgrasp_cli)
 # The real executable, end to end.
 add_test(NAME cli.version COMMAND softgrasp_app --version)
@@ -8,3 +9,6 @@ add_test(NAME cli.example_cube COMMAND softgrasp_app quality --json
 set_tests_properties(cli.example_cube PROPERTIES PASS_REGULAR_EXPRESSION "\"epsilon_l1\": 0\\.046")
 add_test(NAME cli.bad_mu COMMAND softgrasp_app quality ${PROJECT_SOURCE_DIR}/tests/cli/data/bad_mu.json)
 set_tests_properties(cli.bad_mu PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.contact_not_converged
+         COMMAND softgrasp_app contact --force 0.05 --resolution 0.0005 --max-iterations 1)
+set_tests_properties(cli.contact_not_converged PROPERTIES WILL_FAIL TRUE)

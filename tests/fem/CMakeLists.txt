@@ -8,6 +8,8 @@ softgrasp_add_test(test_fem
   newton_contact_test.cpp
   pad_fingertip_test.cpp
   plane_contact_test.cpp
+  rigid_surface_test.cpp
+  surface_contact_test.cpp
   sphere_fingertip_test.cpp
   tet_mesh_test.cpp
   vtu_writer_test.cpp)

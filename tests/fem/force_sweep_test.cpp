@@ -63,6 +63,28 @@ TEST(FemForceSweep, PadFlatGivesMoreTorqueThanRound) {
   }
 }
 
+TEST(FemForceSweep, SweepAgainstARigidBallReusesBlocks) {
+  // hemisphere R1 = 10 mm on a rigid ball R2 = 10 mm (R = 5 mm): e_z ∝ F^(1/3) as for Hertz
+  SphereFingertipOptions o;
+  o.radius = 0.01;
+  o.contact_radius = 0.0008;
+  o.elements_across_contact = 2.0;
+  LinearContactSolver solver(make_sphere_fingertip(o), ElasticMaterial{1e6, 0.3});
+  const RigidSurface ball = RigidSurface::sphere(Vec3(0, 0, -0.02), 0.01);
+  SurfaceContactOptions options;
+  const ForceSweep sweep = sweep_forces(solver, ball, {0.05, 0.4}, options);
+  ASSERT_TRUE(sweep.all_converged());
+  const ForceSweepPoint& p0 = sweep.points[0];
+  const ForceSweepPoint& p1 = sweep.points[1];
+  std::printf("ball sweep: e_z %.4f, %.4f mm (ratio %.4f, Hertz 2), solves %d, %d\n", 1e3 * p0.e_z,
+              1e3 * p1.e_z, p1.e_z / p0.e_z, p0.linear_solves, p1.linear_solves);
+  // coarse mesh (2 elements across a): the faceting bias mostly cancels in the ratio
+  EXPECT_NEAR(p1.e_z / p0.e_z, 2.0, 0.1);
+  // the second point pays only for the nodes that newly enter (3 solves each) and the final solve
+  EXPECT_LT(p1.linear_solves, 3 * (p1.contact_nodes - p0.contact_nodes) + 3 * 64);
+  expect_invalid([&] { sweep_forces(solver, ball, {}, options); }, {"sweep_forces", "empty"});
+}
+
 TEST(FemForceSweep, RejectsBadForcesAndReportsStatusPerPoint) {
   SphereFingertipOptions so;
   so.contact_radius = 0.002;

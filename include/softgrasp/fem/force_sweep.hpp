@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
 
 namespace softgrasp::fem {
 
@@ -48,6 +49,13 @@ std::vector<double> evenly_spaced_forces(double f0, double f1, int count);
 ///   LinearContactSolver::solve rejects.
 ForceSweep sweep_forces(LinearContactSolver& solver, const RigidPlane& plane,
                         const std::vector<double>& forces, const PlaneContactOptions& options);
+
+/// The same sweep against a curved (or plane) rigid body, LinearContactSolver::solve(surface, ...)
+/// at each force; the flexibility blocks of earlier points are reused. `options.normal_force` is
+/// ignored.
+/// @throws InvalidInput as the plane overload, or what the RigidSurface solve rejects.
+ForceSweep sweep_forces(LinearContactSolver& solver, const RigidSurface& surface,
+                        const std::vector<double>& forces, const SurfaceContactOptions& options);
 
 /// The sweep point of one solve result at force `force` (helper for other solvers' sweeps).
 ForceSweepPoint to_sweep_point(const PlaneContactResult& result, double force);

@@ -17,6 +17,9 @@
 
 namespace softgrasp::fem {
 
+struct RigidSurface;           // rigid_surface.hpp
+struct SurfaceContactOptions;  // rigid_surface.hpp
+
 /// A rigid plane {x : m·(x − point) = 0}. `normal` m is the plane's outward normal, pointing from
 /// the object toward the finger: m = −n of REFERENCES §1. It need not be unit length (it is
 /// normalised). The plane advances toward the finger along m by the approach δ.
@@ -61,7 +64,11 @@ struct ContactPatch {
   /// the deformed surface, projected on the plane (the patch edge located inside elements).
   double area = 0.0;
   double contact_radius = 0.0;  ///< √(area/π) (m)
-  double peak_pressure = 0.0;   ///< max_i λ_i / A_i, A_i the lumped projected area (Pa); noisy
+  /// Area (m²) of the same region measured on the deformed surface itself (each surface
+  /// triangle in its own plane, not projected): above `area` by O(slope²) at the patch edge, and
+  /// by O((a/R_s)²) against a curved rigid body.
+  double surface_area = 0.0;
+  double peak_pressure = 0.0;  ///< max_i λ_i / A_i, A_i the lumped projected area (Pa); noisy
   double max_torque = 0.0;  ///< τ_max = μ Σλ_i |r_i − COP| (N·m), full sliding about the COP
   double e_z = 0.0;         ///< τ_max / (μ F) (m), paper eq. 3; 0 when μ = 0
   double torsional_friction = 0.0;  ///< τ_max / F = μ e_z (m), MuJoCo's μ_tor
@@ -83,6 +90,12 @@ struct PlaneContactResult {
   ContactPatch patch;            ///< valid when status is kConverged
   int linear_solves = 0;         ///< right-hand sides solved with the factorization
   double solve_seconds = 0.0;    ///< wall time of this solve (s), factorization excluded
+  /// Contact normal m_i per node (#N×3): the rigid surface's unit outward normal at the closest
+  /// point of the deformed node, the direction of the force λ_i m_i. Filled by the
+  /// RigidSurface solve (all nodes); empty from the plane solves (m everywhere).
+  PointMatrix contact_normal;
+  /// Gap linearisations (normal updates) of a RigidSurface solve; 0 for the plane solves.
+  int linearizations = 0;
 };
 
 /// Linear elastic fingertip held at its fixed nodes, pressed on rigid planes. Owns the mesh, the
@@ -103,6 +116,23 @@ class LinearContactSolver {
   /// unknown. Exact complementarity at convergence.
   /// @throws InvalidInput on a non-positive force, negative μ, zero normal or non-finite input.
   PlaneContactResult solve(const RigidPlane& plane, const PlaneContactOptions& options);
+
+  /// Frictionless contact with a curved (or plane) rigid body given by its signed distance φ
+  /// (rigid_surface.hpp), moved by δ d along the approach direction d, under the prescribed
+  /// force F = Σλ_i (m_i·d). The force on node i is λ_i m_i, m_i = ∇φ at the node's deformed
+  /// position (the normal at its closest surface point), with g_i = φ(X_i + u_i − δ d) ≥ 0,
+  /// λ_i ≥ 0, g_i λ_i = 0. Sequential linearisation: the gap is linearised at the current state,
+  /// g_i ≈ φ(y_i) + m_i·(u_i − u_i⁰) − (m_i·d)(δ − δ⁰), the linearised problem is solved exactly
+  /// by the condensed primal–dual active set (G_ij = m_iᵀ K⁻¹_ij m_j, three flexibility columns
+  /// per contact node, cached across solves), and m_i and the linearisation point are updated
+  /// until the normals settle and the true gaps of the contact nodes vanish. φ is convex for
+  /// every supported shape, so each linearised solution already satisfies g_i ≥ 0 against the
+  /// true surface. `gap` holds the true φ(X_i + u_i − δ d) at every node, `contact_normal` the
+  /// m_i, `linearizations` the number of linearised solves (`iterations` sums their active set
+  /// iterations). The patch frame is the tangent plane of the displaced surface at the COP.
+  /// Status kMaxIterations when the active set or the normals have not settled.
+  /// @throws InvalidInput on a bad surface (validate), force, μ, direction or iteration limits.
+  PlaneContactResult solve(const RigidSurface& surface, const SurfaceContactOptions& options);
 
   const TetMesh& mesh() const;
   const ElasticMaterial& material() const;

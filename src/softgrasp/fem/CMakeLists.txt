@@ -8,6 +8,8 @@ target_sources(softgrasp PRIVATE
   newton_contact.cpp
   pad_fingertip.cpp
   plane_contact.cpp
+  rigid_surface.cpp
+  surface_contact.cpp
   sphere_fingertip.cpp
   tet_mesh.cpp
   vtu_writer.cpp)

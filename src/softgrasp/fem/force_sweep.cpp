@@ -53,8 +53,9 @@ ForceSweepPoint to_sweep_point(const PlaneContactResult& r, double force) {
   return p;
 }
 
-ForceSweep sweep_forces(LinearContactSolver& solver, const RigidPlane& plane,
-                        const std::vector<double>& forces, const PlaneContactOptions& options) {
+namespace {
+
+void check_forces(const std::vector<double>& forces) {
   if (forces.empty()) {
     throw InvalidInput("sweep_forces: the force list is empty; give at least one force (N)");
   }
@@ -64,12 +65,32 @@ ForceSweep sweep_forces(LinearContactSolver& solver, const RigidPlane& plane,
           fmt::format("sweep_forces: forces[{}] must be > 0 (N), got {}", i, forces[i]));
     }
   }
+}
+
+}  // namespace
+
+ForceSweep sweep_forces(LinearContactSolver& solver, const RigidPlane& plane,
+                        const std::vector<double>& forces, const PlaneContactOptions& options) {
+  check_forces(forces);
   ForceSweep sweep;
   sweep.factorization_seconds = solver.factorization_seconds();
   PlaneContactOptions o = options;
   for (double f : forces) {
     o.normal_force = f;
     sweep.points.push_back(to_sweep_point(solver.solve(plane, o), f));
+  }
+  return sweep;
+}
+
+ForceSweep sweep_forces(LinearContactSolver& solver, const RigidSurface& surface,
+                        const std::vector<double>& forces, const SurfaceContactOptions& options) {
+  check_forces(forces);
+  ForceSweep sweep;
+  sweep.factorization_seconds = solver.factorization_seconds();
+  SurfaceContactOptions o = options;
+  for (double f : forces) {
+    o.normal_force = f;
+    sweep.points.push_back(to_sweep_point(solver.solve(surface, o), f));
   }
   return sweep;
 }

@@ -11,8 +11,8 @@
 #include <unordered_map>
 
 #include "contact_patch_internal.hpp"
+#include "linear_contact_impl.hpp"
 #include "softgrasp/core/error.hpp"
-#include "sparse_cholesky.hpp"
 
 namespace softgrasp::fem {
 
@@ -31,61 +31,6 @@ const char* to_string(SolveStatus status) {
   }
   return "unknown";
 }
-
-struct LinearContactSolver::Impl {
-  TetMesh mesh;
-  ElasticMaterial material;
-  Eigen::SparseMatrix<double> K;
-  std::vector<int> free_index;  // per global DoF: index among the free DoFs, or −1 when fixed
-  Eigen::Index num_free = 0;
-  internal::SparseCholesky cholesky;
-  double factor_seconds = 0.0;
-  std::vector<int> candidates;     // non-fixed boundary nodes
-  std::vector<int> candidate_pos;  // per node: position in candidates, or −1
-  double length_scale = 0.0;       // bounding-box diagonal (m)
-  // flexibility columns for the plane normal `cached_normal`: column j holds m·u_i at every
-  // candidate i for a unit force m at candidate node j (G_ij, m/N; symmetric by reciprocity)
-  Vec3 cached_normal = Vec3::Zero();
-  std::unordered_map<int, Eigen::VectorXd> columns;
-
-  Impl(TetMesh m, const ElasticMaterial& mat) : mesh(std::move(m)), material(mat) {}
-
-  // Solves K_ff w = f_f for a set of global load vectors given as free-DoF columns.
-  Eigen::MatrixXd solve_free(const Eigen::MatrixXd& rhs) const { return cholesky.solve(rhs); }
-
-  void ensure_columns(const std::vector<int>& nodes, const Vec3& m, int* solves) {
-    std::vector<int> missing;
-    for (int j : nodes) {
-      if (columns.find(j) == columns.end()) missing.push_back(j);
-    }
-    constexpr std::size_t kBatch = 64;
-    for (std::size_t start = 0; start < missing.size(); start += kBatch) {
-      const std::size_t count = std::min(kBatch, missing.size() - start);
-      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(num_free, static_cast<Eigen::Index>(count));
-      for (std::size_t c = 0; c < count; ++c) {
-        const int j = missing[start + c];
-        for (int k = 0; k < 3; ++k) {
-          const int f = free_index[static_cast<std::size_t>(3 * j + k)];
-          if (f >= 0) rhs(f, static_cast<Eigen::Index>(c)) = m(k);
-        }
-      }
-      const Eigen::MatrixXd w = solve_free(rhs);
-      *solves += static_cast<int>(count);
-      for (std::size_t c = 0; c < count; ++c) {
-        Eigen::VectorXd col(static_cast<Eigen::Index>(candidates.size()));
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-          double v = 0.0;
-          for (int k = 0; k < 3; ++k) {
-            const int f = free_index[static_cast<std::size_t>(3 * candidates[i] + k)];
-            if (f >= 0) v += m(k) * w(f, static_cast<Eigen::Index>(c));
-          }
-          col(static_cast<Eigen::Index>(i)) = v;
-        }
-        columns.emplace(missing[start + c], std::move(col));
-      }
-    }
-  }
-};
 
 LinearContactSolver::LinearContactSolver(TetMesh mesh, const ElasticMaterial& material)
     : impl_(std::make_unique<Impl>(std::move(mesh), material)) {
@@ -144,8 +89,6 @@ const Eigen::SparseMatrix<double>& LinearContactSolver::stiffness() const { retu
 double LinearContactSolver::factorization_seconds() const { return impl_->factor_seconds; }
 const char* LinearContactSolver::sparse_solver_name() { return internal::SparseCholesky::name(); }
 
-namespace {}  // namespace
-
 // Canonical tangents of REFERENCES §1 for the contact normal n.
 void internal::canonical_tangents(const Vec3& n, Vec3* t1, Vec3* t2) {
   const Vec3 a = std::abs(n.x()) >= 0.9 ? Vec3::UnitY() : Vec3::UnitX();
@@ -153,7 +96,7 @@ void internal::canonical_tangents(const Vec3& n, Vec3* t1, Vec3* t2) {
   *t2 = n.cross(*t1);
 }
 
-namespace {
+namespace internal {
 
 // Area of the part of triangle (p[0..2]) where the linearly interpolated φ is negative.
 double negative_part_area(const std::array<Eigen::Vector2d, 3>& p,
@@ -176,9 +119,12 @@ double negative_part_area(const std::array<Eigen::Vector2d, 3>& p,
   return 0.5 * std::abs(area);
 }
 
+namespace {
 double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
+
+}  // namespace
 
 // Andrew's monotone chain: indices into pts of the convex hull, counter-clockwise.
 std::vector<std::size_t> convex_hull_2d(const std::vector<Eigen::Vector2d>& pts) {
@@ -202,18 +148,30 @@ std::vector<std::size_t> convex_hull_2d(const std::vector<Eigen::Vector2d>& pts)
   return hull;
 }
 
-}  // namespace
+}  // namespace internal
 
 namespace internal {
 
 void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K, const Vec3& m,
                    const Vec3& plane_point, double mu, double F, PlaneContactResult* result) {
+  const double delta = result->approach;
+  PatchGeometry geometry;
+  geometry.normal = [&m](int) { return m; };
+  geometry.project = [&](const Vec3& x) {
+    // onto the displaced plane m·(x − point) = δ
+    SurfacePoint sp;
+    sp.point = x - (m.dot(x - plane_point) - delta) * m;
+    sp.normal = m;
+    return sp;
+  };
+  measure_patch(mesh, K, geometry, mu, F, result);
+}
+
+void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K,
+                   const PatchGeometry& geometry, double mu, double F, PlaneContactResult* result) {
   PlaneContactResult& r = *result;
   const Eigen::Index n = mesh.num_nodes();
-  const double delta = r.approach;
   ContactPatch& p = r.patch;
-  const Vec3 normal_into_object = -m;
-  internal::canonical_tangents(normal_into_object, &p.tangent1, &p.tangent2);
   PointMatrix deformed = mesh.nodes() + r.displacement;
   Vec3 cop = Vec3::Zero();
   double total = 0.0;
@@ -225,15 +183,19 @@ void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K, co
   }
   std::sort(p.nodes.begin(), p.nodes.end());
   cop /= total;
-  // onto the displaced plane m·(x − point) = δ
-  cop -= (m.dot(cop - plane_point) - delta) * m;
+  // onto the displaced rigid surface; the patch frame is its tangent plane there
+  const SurfacePoint foot = geometry.project(cop);
+  cop = foot.point;
+  const Vec3 normal_into_object = -foot.normal;
+  internal::canonical_tangents(normal_into_object, &p.tangent1, &p.tangent2);
   p.pressure_center = cop;
   p.normal_force = total;
   auto in_plane = [&](Eigen::Index node) {
     const Vec3 d = deformed.row(node).transpose() - cop;
     return Eigen::Vector2d(d.dot(p.tangent1), d.dot(p.tangent2));
   };
-  // torsional friction about the COP (full sliding): τ_max = μ Σλ_i |r_i − COP|
+  // torsional friction about the COP (full sliding): τ_max = μ Σλ_i |r_i − COP|, r_i − COP
+  // measured in the tangent plane
   double arm = 0.0;
   for (int node : p.nodes) arm += r.traction(node) * in_plane(node).norm();
   p.max_torque = mu * arm;
@@ -252,10 +214,11 @@ void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K, co
     p.hull_plane.row(static_cast<Eigen::Index>(h)) = pts[hull[h]].transpose();
   }
   // area: the patch edge is where φ = k g − λ changes sign, interpolated linearly on the
-  // surface triangles; k is the node's diagonal normal stiffness mᵀK_ii m (N/m)
+  // surface triangles; k is the node's diagonal normal stiffness m_iᵀK_ii m_i (N/m)
   auto phi = [&](int node) {
     const Eigen::Matrix3d Kii = Eigen::Matrix3d(K.block(3 * node, 3 * node, 3, 3));
-    return m.dot(Kii * m) * r.gap(node) - r.traction(node);
+    const Vec3 mi = geometry.normal(node);
+    return mi.dot(Kii * mi) * r.gap(node) - r.traction(node);
   };
   Eigen::VectorXd lumped = Eigen::VectorXd::Zero(n);
   const TriangleMatrix& faces = mesh.boundary_faces();
@@ -267,14 +230,21 @@ void measure_patch(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K, co
       continue;
     }
     const Vec3 x0 = deformed.row(v[0]).transpose();
-    const Vec3 face_normal =
-        (deformed.row(v[1]).transpose() - x0).cross(deformed.row(v[2]).transpose() - x0);
-    if (face_normal.dot(m) >= 0.0) continue;  // faces away from the plane
+    const Vec3 x1 = deformed.row(v[1]).transpose();
+    const Vec3 x2 = deformed.row(v[2]).transpose();
+    const Vec3 face_normal = (x1 - x0).cross(x2 - x0);
+    const Vec3 m_face = geometry.normal(v[0]) + geometry.normal(v[1]) + geometry.normal(v[2]);
+    if (face_normal.dot(m_face) >= 0.0) continue;  // faces away from the rigid surface
     const std::array<Eigen::Vector2d, 3> q = {in_plane(v[0]), in_plane(v[1]), in_plane(v[2])};
     const std::array<double, 3> ph = {phi(v[0]), phi(v[1]), phi(v[2])};
     p.area += negative_part_area(q, ph);
     const double full = negative_part_area(q, {-1.0, -1.0, -1.0});
     for (int node : v) lumped(node) += full / 3.0;
+    // the same region on the triangle itself, in the triangle's own plane
+    const Vec3 e1 = (x1 - x0).normalized();
+    const Vec3 e2 = face_normal.normalized().cross(e1);
+    auto local = [&](const Vec3& x) { return Eigen::Vector2d((x - x0).dot(e1), (x - x0).dot(e2)); };
+    p.surface_area += negative_part_area({local(x0), local(x1), local(x2)}, ph);
   }
   p.contact_radius = std::sqrt(p.area / 3.14159265358979323846);
   for (int node : p.nodes) {

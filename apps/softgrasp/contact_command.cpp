@@ -1,0 +1,831 @@
+#include "contact_command.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <utility>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "softgrasp/core/error.hpp"
+#include "softgrasp/fem/force_sweep.hpp"
+#include "softgrasp/fem/hertz.hpp"
+#include "softgrasp/fem/mesh_readers.hpp"
+#include "softgrasp/fem/newton_contact.hpp"
+#include "softgrasp/fem/pad_fingertip.hpp"
+#include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/fem/sphere_fingertip.hpp"
+#include "softgrasp/fem/vtu_writer.hpp"
+#include "staged_files.hpp"
+#include "svg_plot.hpp"
+
+namespace softgrasp::cli {
+namespace {
+
+using fem::PlaneContactResult;
+using fem::SolveStatus;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kDefaultRadius = 0.01;
+constexpr double kDefaultYoungs = 0.8e6;
+constexpr double kDefaultPoisson = 0.3;
+constexpr double kDefaultMu = 1.0;
+constexpr double kDefaultForce = 1.0;
+constexpr int kMaxForces = 1000;
+// MuJoCo's default rolling friction, kept as the third friction value of the snippet.
+constexpr double kMujocoRolling = 1e-4;
+
+enum class FingerKind { kSphere, kPad, kFile };
+
+// ---- option parsing ---------------------------------------------------------------------------
+
+[[noreturn]] void reject(const std::string& option, const std::string& what) {
+  throw InvalidInput(option + ": " + what);
+}
+
+double parse_number(const std::string& option, const std::string& text, const char* unit) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v)) {
+    reject(option, fmt::format("must be a finite number{}, got \"{}\"", unit, text));
+  }
+  return v;
+}
+
+int parse_count(const std::string& option, const std::string& text, int lo, int hi) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(begin, &end, 10);
+  if (text.empty() || end != begin + text.size() || errno == ERANGE || v < lo || v > hi) {
+    reject(option, fmt::format("must be an integer in [{}, {}], got \"{}\"", lo, hi, text));
+  }
+  return static_cast<int>(v);
+}
+
+double parse_positive(const std::string& option, const std::string& text, const char* unit) {
+  const double v = parse_number(option, text, unit);
+  if (!(v > 0.0)) reject(option, fmt::format("must be > 0{}, got {}", unit, text));
+  return v;
+}
+
+// "F0:F1:N": N forces evenly spaced from F0 to F1, both ends included.
+std::vector<double> parse_force_range(const std::string& text) {
+  const std::string option = "--forces";
+  const auto bad = [&](const std::string& why) {
+    reject(option, fmt::format("must be F0:F1:N with 0 < F0 <= F1 (N) and N in [1, {}] forces "
+                               "({}), got \"{}\"",
+                               kMaxForces, why, text));
+  };
+  const auto first = text.find(':');
+  const auto second = first == std::string::npos ? first : text.find(':', first + 1);
+  if (second == std::string::npos || text.find(':', second + 1) != std::string::npos) {
+    bad("need three fields separated by ':'");
+  }
+  double f0 = 0.0, f1 = 0.0;
+  int n = 0;
+  try {
+    f0 = parse_number(option, text.substr(0, first), "");
+    f1 = parse_number(option, text.substr(first + 1, second - first - 1), "");
+    n = parse_count(option, text.substr(second + 1), 1, kMaxForces);
+  } catch (const InvalidInput&) {
+    bad("a field is not a number");
+  }
+  if (!(f0 > 0.0)) bad("F0 must be > 0");
+  if (!(f1 >= f0)) bad("F1 must be >= F0");
+  if (n == 1 && f1 != f0) bad("N = 1 needs F0 = F1");
+  if (n > 1 && f1 == f0) bad("F0 = F1 needs N = 1");
+  return fem::evenly_spaced_forces(f0, f1, n);
+}
+
+Vec3 parse_vector(const std::string& option, const std::string& text) {
+  Vec3 v;
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const auto comma = text.find(',', start);
+    if ((i < 2) != (comma != std::string::npos)) {
+      reject(option, fmt::format("must be three numbers x,y,z, got \"{}\"", text));
+    }
+    const std::string part = text.substr(start, i < 2 ? comma - start : std::string::npos);
+    try {
+      v[i] = parse_number(option, part, "");
+    } catch (const InvalidInput&) {
+      reject(option, fmt::format("must be three numbers x,y,z, got \"{}\"", text));
+    }
+    start = comma + 1;
+  }
+  if (!(v.norm() > 0.0)) reject(option, fmt::format("must be non-zero, got \"{}\"", text));
+  return v.normalized();
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The validated request.
+struct ContactRequest {
+  FingerKind finger = FingerKind::kSphere;
+  std::string finger_name = "sphere";
+  double radius = kDefaultRadius;
+  fem::PadLocation location = fem::PadLocation::kFlat;
+  std::string mesh_file;
+  Vec3 plane_normal = Vec3::UnitZ();
+  fem::ElasticMaterial material{kDefaultYoungs, kDefaultPoisson};
+  fem::MaterialModel model = fem::MaterialModel::kLinear;
+  fem::ContactMethod method = fem::ContactMethod::kActiveSet;
+  double mu = kDefaultMu;
+  std::vector<double> forces{kDefaultForce};
+  std::optional<double> resolution;
+  std::optional<double> mujoco_force;
+  int max_iterations = 0;  // 0: the solver's default
+  int load_steps = 1;
+  double smoothing = fem::NewtonContactOptions{}.smoothing;
+  std::string vtu, plot, csv;
+  bool json = false;
+
+  // the condensed linear solver handles linear material with the exact active set
+  bool uses_newton() const {
+    return model == fem::MaterialModel::kNeoHookean || method == fem::ContactMethod::kSmoothed;
+  }
+};
+
+ContactRequest parse_request(const ContactArgs& a) {
+  ContactRequest r;
+  // finger
+  if (a.finger == "sphere") {
+    r.finger = FingerKind::kSphere;
+  } else if (a.finger == "pad") {
+    r.finger = FingerKind::kPad;
+  } else if (ends_with(a.finger, ".msh")) {
+    r.finger = FingerKind::kFile;
+    r.mesh_file = a.finger;
+  } else {
+    reject("--finger", fmt::format("must be sphere, pad or a Gmsh mesh FILE.msh, got \"{}\"",
+                                   a.finger));
+  }
+  r.finger_name = r.finger == FingerKind::kFile ? "file" : a.finger;
+  if (!a.radius.empty()) {
+    if (r.finger != FingerKind::kSphere) {
+      reject("--radius", fmt::format("only used with --finger sphere, got --finger {}", a.finger));
+    }
+    r.radius = parse_positive("--radius", a.radius, " (m)");
+  }
+  if (!a.location.empty()) {
+    if (r.finger != FingerKind::kPad) {
+      reject("--location", fmt::format("only used with --finger pad, got --finger {}", a.finger));
+    }
+    if (a.location != "flat" && a.location != "intermediate" && a.location != "round") {
+      reject("--location",
+             fmt::format("must be flat, intermediate or round, got \"{}\"", a.location));
+    }
+    r.location = fem::parse_pad_location(a.location);
+  }
+  if (!a.plane_normal.empty()) {
+    if (r.finger != FingerKind::kFile) {
+      reject("--plane-normal",
+             fmt::format("only used with --finger FILE.msh, got --finger {}", a.finger));
+    }
+    r.plane_normal = parse_vector("--plane-normal", a.plane_normal);
+  }
+  // material
+  if (!a.youngs.empty()) r.material.youngs_modulus = parse_positive("--youngs", a.youngs, " (Pa)");
+  if (!a.poisson.empty()) {
+    const double nu = parse_number("--poisson", a.poisson, "");
+    if (!(nu > -1.0 && nu < 0.5)) {
+      reject("--poisson", fmt::format("must be in (-1, 0.5), got {}", a.poisson));
+    }
+    r.material.poissons_ratio = nu;
+  }
+  if (!a.material.empty()) {
+    if (a.material == "linear") {
+      r.model = fem::MaterialModel::kLinear;
+    } else if (a.material == "neo-hookean") {
+      r.model = fem::MaterialModel::kNeoHookean;
+    } else {
+      reject("--material", fmt::format("must be linear or neo-hookean, got \"{}\"", a.material));
+    }
+  }
+  if (!a.contact_method.empty()) {
+    if (a.contact_method == "active-set") {
+      r.method = fem::ContactMethod::kActiveSet;
+    } else if (a.contact_method == "smoothed") {
+      r.method = fem::ContactMethod::kSmoothed;
+    } else {
+      reject("--contact-method",
+             fmt::format("must be active-set or smoothed, got \"{}\"", a.contact_method));
+    }
+  }
+  if (!a.mu.empty()) {
+    r.mu = parse_number("--mu", a.mu, "");
+    if (!(r.mu >= 0.0)) reject("--mu", fmt::format("must be >= 0, got {}", a.mu));
+  }
+  // forces
+  if (!a.force.empty()) r.forces = {parse_positive("--force", a.force, " (N)")};
+  if (!a.forces.empty()) r.forces = parse_force_range(a.forces);
+  if (!a.resolution.empty()) {
+    if (r.finger == FingerKind::kFile) {
+      reject("--resolution", fmt::format("not used with a mesh file (its elements are given), "
+                                         "got {}",
+                                         a.resolution));
+    }
+    r.resolution = parse_positive("--resolution", a.resolution, " (m)");
+    if (r.finger == FingerKind::kSphere && *r.resolution > r.radius) {
+      reject("--resolution",
+             fmt::format("must be <= --radius {} (m), got {}", r.radius, a.resolution));
+    }
+  }
+  // solver controls
+  if (!a.max_iterations.empty()) {
+    r.max_iterations = parse_count("--max-iterations", a.max_iterations, 1, 100000);
+  }
+  if (!a.load_steps.empty()) r.load_steps = parse_count("--load-steps", a.load_steps, 1, 1000);
+  if (!a.smoothing.empty()) {
+    r.smoothing = parse_number("--smoothing", a.smoothing, "");
+    if (!(r.smoothing > 0.0 && r.smoothing <= 0.1)) {
+      reject("--smoothing", fmt::format("must be in (0, 0.1], got {}", a.smoothing));
+    }
+  }
+  if (!r.uses_newton() && !a.load_steps.empty()) {
+    reject("--load-steps", fmt::format("only used by the Newton solver (--material neo-hookean "
+                                       "or --contact-method smoothed), got {}",
+                                       a.load_steps));
+  }
+  if (r.method != fem::ContactMethod::kSmoothed && !a.smoothing.empty()) {
+    reject("--smoothing",
+           fmt::format("only used with --contact-method smoothed, got {}", a.smoothing));
+  }
+  // exports
+  if (!a.mujoco_force.empty()) {
+    const double f = parse_positive("--mujoco-force", a.mujoco_force, " (N)");
+    const auto [lo, hi] = std::minmax_element(r.forces.begin(), r.forces.end());
+    if (f < *lo || f > *hi) {
+      reject("--mujoco-force",
+             fmt::format("must lie within the solved forces [{}, {}] (N), got {}; widen "
+                         "--forces or set --force to it",
+                         *lo, *hi, a.mujoco_force));
+    }
+    r.mujoco_force = f;
+  }
+  r.vtu = a.vtu;
+  r.plot = a.plot;
+  r.csv = a.csv;
+  if (!r.plot.empty() && !ends_with(r.plot, ".svg")) {
+    reject("--plot", fmt::format("must name an .svg file, got \"{}\"", r.plot));
+  }
+  for (const auto& [option, path] : {std::pair<const char*, const std::string*>{"--vtu", &r.vtu},
+                                     {"--plot", &r.plot},
+                                     {"--csv", &r.csv}}) {
+    if (!path->empty()) check_output_path(option, *path);
+  }
+  r.json = a.json;
+  return r;
+}
+
+// ---- the fingertip model ----------------------------------------------------------------------
+
+struct FingerModel {
+  fem::TetMesh mesh;
+  fem::RigidPlane plane;
+  std::string description;
+  std::optional<double> hertz_radius;           // R of the Hertz reference (sphere, pad)
+  std::optional<double> expected_contact_radius;  // a of the mesh grading (m)
+  std::optional<double> zone_element_size;        // longest edge in the contact zone (m)
+  std::optional<fem::PadContactSite> site;
+};
+
+// Elements across the expected contact radius a for a requested contact-zone size H.
+double elements_across(double a, double h) {
+  const double n = a / h;
+  if (n > 200.0) {
+    reject("--resolution",
+           fmt::format("too fine: {} elements across the expected contact radius {} m (at most "
+                       "200), got {}",
+                       n, a, h));
+  }
+  return std::max(1.0, n);
+}
+
+FingerModel make_finger(const ContactRequest& r) {
+  const double f_max = *std::max_element(r.forces.begin(), r.forces.end());
+  switch (r.finger) {
+    case FingerKind::kSphere: {
+      fem::SphereFingertipOptions o;
+      o.radius = r.radius;
+      const double a = std::min(
+          r.radius,
+          fem::hertz_sphere_on_plane(r.radius, r.material.youngs_modulus,
+                                     r.material.poissons_ratio, f_max)
+              .contact_radius);
+      o.contact_radius = a;
+      if (r.resolution) o.elements_across_contact = elements_across(a, *r.resolution);
+      fem::RigidPlane plane;
+      plane.point = Vec3(0.0, 0.0, -r.radius);
+      plane.normal = Vec3::UnitZ();
+      return {fem::make_sphere_fingertip(o), plane,
+              fmt::format("hemisphere R = {:g} mm, flat face fixed", 1e3 * r.radius), r.radius, a,
+              a / o.elements_across_contact, std::nullopt};
+    }
+    case FingerKind::kPad: {
+      fem::PadFingertipOptions o;
+      o.location = r.location;
+      o.material = r.material;
+      o.expected_force = f_max;
+      const fem::PadContactSite site = fem::pad_contact_site(o, r.location);
+      const double a = fem::hertz_sphere_on_plane(site.effective_radius, r.material.youngs_modulus,
+                                                  r.material.poissons_ratio, f_max)
+                           .contact_radius;
+      o.contact_radius = a;
+      if (r.resolution) o.elements_across_contact = elements_across(a, *r.resolution);
+      return {fem::make_pad_fingertip(o), site.plane,
+              fmt::format("pad ({}: rho1 = {:.3g} mm, rho2 = {:.3g} mm)", fem::to_string(r.location),
+                          1e3 * site.radius_along, 1e3 * site.radius_across),
+              site.effective_radius, a, a / o.elements_across_contact, site};
+    }
+    case FingerKind::kFile: {
+      fem::TaggedTetMesh tagged = [&] {
+        try {
+          return fem::read_gmsh(r.mesh_file);
+        } catch (const InvalidInput& e) {
+          reject("--finger", e.what());
+        }
+      }();
+      // the plane touches the node farthest along −m
+      const fem::TetMesh& mesh = tagged.mesh;
+      const Eigen::VectorXd height = mesh.nodes() * r.plane_normal;
+      Eigen::Index lowest = 0;
+      height.minCoeff(&lowest);
+      fem::RigidPlane plane;
+      plane.point = mesh.nodes().row(lowest).transpose();
+      plane.normal = r.plane_normal;
+      return {std::move(tagged.mesh), plane, fmt::format("mesh {}", r.mesh_file), std::nullopt,
+              std::nullopt, std::nullopt, std::nullopt};
+    }
+  }
+  throw std::logic_error("make_finger: unknown finger kind");
+}
+
+// ---- solving ----------------------------------------------------------------------------------
+
+// One of the two solvers behind a common "solve at force F".
+class ContactSolver {
+ public:
+  ContactSolver(fem::TetMesh mesh, const ContactRequest& r) : request_(r) {
+    if (r.uses_newton()) {
+      newton_ = std::make_unique<fem::NewtonContactSolver>(std::move(mesh), r.material);
+    } else {
+      linear_ = std::make_unique<fem::LinearContactSolver>(std::move(mesh), r.material);
+    }
+  }
+
+  PlaneContactResult solve(const fem::RigidPlane& plane, double force) {
+    if (linear_) {
+      fem::PlaneContactOptions o;
+      o.normal_force = force;
+      o.friction_coefficient = request_.mu;
+      if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
+      return linear_->solve(plane, o);
+    }
+    fem::NewtonContactOptions o;
+    o.normal_force = force;
+    o.friction_coefficient = request_.mu;
+    o.material_model = request_.model;
+    o.method = request_.method;
+    o.smoothing = request_.smoothing;
+    o.load_steps = request_.load_steps;
+    if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
+    return newton_->solve(plane, o);
+  }
+
+  const fem::TetMesh& mesh() const { return linear_ ? linear_->mesh() : newton_->mesh(); }
+  std::string name() const {
+    return linear_ ? "linear condensed active set" : "newton";
+  }
+  std::optional<double> factorization_seconds() const {
+    if (linear_) return linear_->factorization_seconds();
+    return std::nullopt;
+  }
+
+ private:
+  const ContactRequest& request_;
+  std::unique_ptr<fem::LinearContactSolver> linear_;
+  std::unique_ptr<fem::NewtonContactSolver> newton_;
+};
+
+nlohmann::json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// One converged sample with the keys documented in docs/cli.md.
+struct Sample {
+  double force = 0.0;
+  PlaneContactResult result;
+  double seconds = 0.0;
+};
+
+nlohmann::json sample_json(const Sample& s, const ContactRequest& r, const FingerModel& finger) {
+  const fem::ContactPatch& p = s.result.patch;
+  nlohmann::json j;
+  j["normal_force"] = s.force;
+  j["contact_area"] = p.area;
+  j["contact_radius"] = p.contact_radius;
+  j["peak_pressure"] = p.peak_pressure;
+  j["pressure_center"] = vec_json(p.pressure_center);
+  j["max_torque"] = p.max_torque;
+  j["e_z"] = p.e_z;
+  j["torsional_friction"] = p.torsional_friction;
+  nlohmann::json boundary = nlohmann::json::array();
+  nlohmann::json boundary_plane = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < p.hull_world.rows(); ++i) {
+    boundary.push_back({p.hull_world(i, 0), p.hull_world(i, 1), p.hull_world(i, 2)});
+    boundary_plane.push_back({p.hull_plane(i, 0), p.hull_plane(i, 1)});
+  }
+  j["boundary"] = std::move(boundary);
+  j["boundary_plane"] = std::move(boundary_plane);
+  j["tangent1"] = vec_json(p.tangent1);
+  j["tangent2"] = vec_json(p.tangent2);
+  j["contact_nodes"] = p.nodes.size();
+  j["approach"] = s.result.approach;
+  j["status"] = fem::to_string(s.result.status);
+  j["iterations"] = s.result.iterations;
+  j["residual"] = s.result.residual;
+  j["linear_solves"] = s.result.linear_solves;
+  j["seconds"] = s.seconds;
+  if (finger.hertz_radius) {
+    const fem::HertzContact h = fem::hertz_sphere_on_plane(
+        *finger.hertz_radius, r.material.youngs_modulus, r.material.poissons_ratio, s.force);
+    j["hertz"] = {{"radius", *finger.hertz_radius},
+                  {"contact_radius", h.contact_radius},
+                  {"approach", h.approach},
+                  {"peak_pressure", h.peak_pressure},
+                  {"max_torque", r.mu * h.max_torque_per_mu},
+                  {"e_z", h.e_z}};
+  }
+  return j;
+}
+
+// Linear interpolation of the torsional friction at force f inside the sweep.
+double interpolate_torsional_friction(const std::vector<Sample>& samples, double f) {
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (samples[i].force == f) return samples[i].result.patch.torsional_friction;
+  }
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+    const double f0 = samples[i].force;
+    const double f1 = samples[i + 1].force;
+    if (f >= f0 && f <= f1 && f1 > f0) {
+      const double t = (f - f0) / (f1 - f0);
+      return (1.0 - t) * samples[i].result.patch.torsional_friction +
+             t * samples[i + 1].result.patch.torsional_friction;
+    }
+  }
+  throw std::logic_error("interpolate_torsional_friction: force outside the sweep");
+}
+
+std::string mujoco_snippet(double mu, double mu_tor) {
+  return fmt::format("<geom condim=\"4\" friction=\"{:.6g} {:.6g} {:g}\"/>", mu, mu_tor,
+                     kMujocoRolling);
+}
+
+std::string csv_table(const std::vector<Sample>& samples) {
+  std::string csv = "normal_force,contact_radius,max_torque,e_z,torsional_friction,status\n";
+  for (const Sample& s : samples) {
+    const fem::ContactPatch& p = s.result.patch;
+    csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", s.force, p.contact_radius,
+                       p.max_torque, p.e_z, p.torsional_friction, fem::to_string(s.result.status));
+  }
+  return csv;
+}
+
+std::string torque_plot(const std::vector<Sample>& samples, const ContactRequest& r,
+                        const FingerModel& finger) {
+  PlotSeries series;
+  series.label = fmt::format("{}, {}, E = {:g} MPa, mu = {:g}", finger.description,
+                             fem::to_string(r.model), 1e-6 * r.material.youngs_modulus, r.mu);
+  for (const Sample& s : samples) {
+    series.x.push_back(s.force);
+    series.y.push_back(1e3 * s.result.patch.max_torque);
+  }
+  LinePlot plot;
+  plot.title = "max torsional friction against normal force (paper Fig. 3)";
+  plot.x_label = "normal force f_n (N)";
+  plot.y_label = "max torque \u03c4_z (N\u00b7mm)";
+  plot.series.push_back(std::move(series));
+  return render_svg(plot);
+}
+
+struct SweepFits {
+  std::optional<PowerLawFit> radius;
+  std::optional<PowerLawFit> torque;
+  std::string reason;
+};
+
+SweepFits fit_sweep(const std::vector<Sample>& samples, double mu) {
+  SweepFits fits;
+  std::vector<double> f, a, tau;
+  for (const Sample& s : samples) {
+    f.push_back(s.force);
+    a.push_back(s.result.patch.contact_radius);
+    tau.push_back(s.result.patch.max_torque);
+  }
+  if (samples.size() < 2) {
+    fits.reason = "a single force: no power-law fit";
+    return fits;
+  }
+  if (std::all_of(a.begin(), a.end(), [](double v) { return v > 0.0; })) {
+    fits.radius = fit_power_law(f, a);
+  } else {
+    fits.reason = "a zero contact radius: no power-law fit";
+  }
+  if (!(mu > 0.0)) {
+    fits.reason = "mu = 0: no torque fit";
+  } else if (std::all_of(tau.begin(), tau.end(), [](double v) { return v > 0.0; })) {
+    fits.torque = fit_power_law(f, tau);
+  }
+  return fits;
+}
+
+nlohmann::json fits_json(const SweepFits& fits, double mu) {
+  nlohmann::json j;
+  if (fits.radius) {
+    j["contact_radius"] = {{"law", "a = c N^gamma"},
+                           {"c", fits.radius->coefficient},
+                           {"gamma", fits.radius->exponent},
+                           {"rms_log_residual", fits.radius->rms_residual}};
+  } else {
+    j["contact_radius"] = nullptr;
+  }
+  if (fits.torque) {
+    j["max_torque"] = {{"law", "tau_max = k mu N^(1+gamma)"},
+                       {"k", fits.torque->coefficient / mu},
+                       {"exponent", fits.torque->exponent},
+                       {"gamma", fits.torque->exponent - 1.0},
+                       {"rms_log_residual", fits.torque->rms_residual}};
+  } else {
+    j["max_torque"] = nullptr;
+  }
+  if (!fits.reason.empty()) j["reason"] = fits.reason;
+  return j;
+}
+
+void print_table(std::ostream& out, const std::vector<Sample>& samples, const ContactRequest& r,
+                 const FingerModel& finger, const ContactSolver& solver, const SweepFits& fits,
+                 const std::optional<double>& mujoco_tor) {
+  const fem::TetMesh& mesh = solver.mesh();
+  fmt::print(out, "finger    {}\n", finger.description);
+  fmt::print(out, "material  {}, E = {:g} Pa, nu = {:g}; mu = {:g}; contact {}\n",
+             fem::to_string(r.model), r.material.youngs_modulus, r.material.poissons_ratio, r.mu,
+             fem::to_string(r.method));
+  fmt::print(out, "mesh      {} nodes, {} tets, {} fixed", mesh.num_nodes(), mesh.num_tets(),
+             mesh.fixed_nodes().size());
+  if (finger.zone_element_size) {
+    fmt::print(out, "; contact-zone element size {:.3g} mm", 1e3 * *finger.zone_element_size);
+  }
+  fmt::print(out, "\nsolver    {}\n\n", solver.name());
+  fmt::print(out, "{:>10} {:>9} {:>11} {:>12} {:>11} {:>12} {:>9} {:>10} {:>6}  {}\n", "f_n [N]",
+             "a [mm]", "area [mm2]", "p_max [kPa]", "delta [mm]", "tau [N mm]", "e_z [mm]",
+             "mu_t [mm]", "iter", "status");
+  for (const Sample& s : samples) {
+    const fem::ContactPatch& p = s.result.patch;
+    fmt::print(out, "{:>10.4g} {:>9.4f} {:>11.4f} {:>12.4g} {:>11.5f} {:>12.5g} {:>9.4f} {:>10.4f} "
+                    "{:>6}  {}\n",
+               s.force, 1e3 * p.contact_radius, 1e6 * p.area, 1e-3 * p.peak_pressure,
+               1e3 * s.result.approach, 1e3 * p.max_torque, 1e3 * p.e_z,
+               1e3 * p.torsional_friction, s.result.iterations, fem::to_string(s.result.status));
+  }
+  if (fits.radius) {
+    fmt::print(out, "\nfit       a = c N^gamma: c = {:.5g} m, gamma = {:.4f} (rms log residual {:.2g})\n",
+               fits.radius->coefficient, fits.radius->exponent, fits.radius->rms_residual);
+  }
+  if (fits.torque) {
+    fmt::print(out,
+               "          tau_max = k mu N^(1+gamma): k = {:.5g} m, 1+gamma = {:.4f} (rms log "
+               "residual {:.2g})\n",
+               fits.torque->coefficient / r.mu, fits.torque->exponent, fits.torque->rms_residual);
+  }
+  if (mujoco_tor) {
+    fmt::print(out, "\nmujoco    at f_n = {:g} N: torsional_friction = {:.6g} m\n          {}\n",
+               *r.mujoco_force, *mujoco_tor, mujoco_snippet(r.mu, *mujoco_tor));
+  }
+}
+
+void add_text_option(CLI::App* cmd, const char* name, std::string& target, const char* help) {
+  cmd->add_option(name, target, help);
+}
+
+}  // namespace
+
+PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size() || x.size() < 2) {
+    throw InvalidInput(fmt::format("fit_power_law: need >= 2 points with x and y, got {} and {}",
+                                   x.size(), y.size()));
+  }
+  const double n = static_cast<double>(x.size());
+  double mx = 0.0, my = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] > 0.0) || !(y[i] > 0.0)) {
+      throw InvalidInput(fmt::format("fit_power_law: point {} is not positive ({}, {})", i, x[i],
+                                     y[i]));
+    }
+    mx += std::log(x[i]) / n;
+    my += std::log(y[i]) / n;
+  }
+  double sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double dx = std::log(x[i]) - mx;
+    sxx += dx * dx;
+    sxy += dx * (std::log(y[i]) - my);
+  }
+  if (!(sxx > 0.0)) throw InvalidInput("fit_power_law: need at least 2 distinct x");
+  PowerLawFit fit;
+  fit.exponent = sxy / sxx;
+  const double log_c = my - fit.exponent * mx;
+  fit.coefficient = std::exp(log_c);
+  double ss = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = std::log(y[i]) - log_c - fit.exponent * std::log(x[i]);
+    ss += e * e;
+  }
+  fit.rms_residual = std::sqrt(ss / n);
+  return fit;
+}
+
+CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& a) {
+  CLI::App* cmd = app.add_subcommand(
+      "contact",
+      "Soft fingertip (FEM) pressed on a rigid plane: contact patch, pressure, max torsional "
+      "friction and e_z at one force or a force sweep (paper Fig. 3)");
+  add_text_option(cmd, "--finger", a.finger,
+                  "sphere | pad | FILE.msh (Gmsh mesh, physical group \"fixed\"); default sphere");
+  add_text_option(cmd, "--radius", a.radius, "sphere radius R (m); default 0.01");
+  add_text_option(cmd, "--location", a.location, "pad location: flat | intermediate | round; "
+                                                 "default flat");
+  add_text_option(cmd, "--plane-normal", a.plane_normal,
+                  "mesh file only: plane normal x,y,z from the object toward the finger; the "
+                  "plane touches the finger's extreme node; default 0,0,1");
+  add_text_option(cmd, "--youngs", a.youngs, "Young's modulus E (Pa) > 0; default 0.8e6");
+  add_text_option(cmd, "--poisson", a.poisson, "Poisson's ratio nu in (-1, 0.5); default 0.3");
+  add_text_option(cmd, "--material", a.material, "linear | neo-hookean; default linear");
+  add_text_option(cmd, "--contact-method", a.contact_method,
+                  "active-set | smoothed (paper eq. 7); default active-set");
+  add_text_option(cmd, "--mu", a.mu, "friction coefficient mu >= 0; default 1");
+  CLI::Option* force = cmd->add_option("--force", a.force, "normal force F (N) > 0; default 1");
+  CLI::Option* forces =
+      cmd->add_option("--forces", a.forces, "force sweep F0:F1:N (N forces, both ends included)");
+  force->excludes(forces);
+  add_text_option(cmd, "--resolution", a.resolution,
+                  "element size in the contact zone (m); default: a/7 (sphere), a/5 (pad) with a "
+                  "the Hertz estimate at the largest force");
+  add_text_option(cmd, "--max-iterations", a.max_iterations,
+                  "solver iterations (active set, or Newton per load step)");
+  add_text_option(cmd, "--load-steps", a.load_steps, "Newton load steps (>= 1); default 1");
+  add_text_option(cmd, "--smoothing", a.smoothing,
+                  "eq. 7 smoothing, epsilon = (s delta)^2, in (0, 0.1]; default 1e-5");
+  cmd->add_flag("--json", a.json, "print one JSON object");
+  add_text_option(cmd, "--vtu", a.vtu, "write the (last) solution as a ParaView .vtu file");
+  add_text_option(cmd, "--plot", a.plot, "write an SVG plot of max tau_z against f_n");
+  add_text_option(cmd, "--csv", a.csv, "write the sweep table as CSV");
+  add_text_option(cmd, "--mujoco-force", a.mujoco_force,
+                  "report torsional_friction and a MuJoCo condim=4 snippet at this force (N)");
+  return cmd;
+}
+
+int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
+  const ContactRequest r = parse_request(args);
+  const Clock::time_point start = Clock::now();
+  FingerModel finger = make_finger(r);
+
+  // warnings (after validation, so a rejection stays one line)
+  if (r.material.poissons_ratio > 0.45) {
+    fmt::print(err, "softgrasp: warning: --poisson {}: linear tets lock as nu -> 0.5 (contact "
+                    "radius 6-10 % low at 0.49); no locking-free element yet\n",
+               r.material.poissons_ratio);
+  }
+  if (finger.expected_contact_radius && finger.hertz_radius &&
+      r.model == fem::MaterialModel::kLinear &&
+      *finger.expected_contact_radius > 0.25 * *finger.hertz_radius) {
+    fmt::print(err, "softgrasp: warning: expected a/R = {:.2f} at the largest force: beyond small "
+                    "strain; consider --material neo-hookean\n",
+               *finger.expected_contact_radius / *finger.hertz_radius);
+  }
+
+  const fem::RigidPlane plane = finger.plane;
+  ContactSolver solver(std::move(finger.mesh), r);
+  std::vector<Sample> samples;
+  const std::size_t count = r.forces.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const double f = r.forces[i];
+    const Clock::time_point t0 = Clock::now();
+    Sample s{f, solver.solve(plane, f), 0.0};
+    s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (s.result.status != SolveStatus::kConverged) {
+      fmt::print(err,
+                 "softgrasp: contact: solver did not converge at F = {:g} N: status {}, {} "
+                 "iterations, residual {:.3g}; try more --max-iterations, a finer --resolution, "
+                 "--load-steps or a smaller force\n",
+                 f, fem::to_string(s.result.status), s.result.iterations, s.result.residual);
+      return kExitNotConverged;
+    }
+    samples.push_back(std::move(s));
+    if (count > 1) {
+      fmt::print(err, "contact: {}/{} forces, F = {:g} N, {:.1f} s\n", i + 1, count, f,
+                 std::chrono::duration<double>(Clock::now() - start).count());
+    }
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  const SweepFits fits = fit_sweep(samples, r.mu);
+  std::optional<double> mujoco_tor;
+  if (r.mujoco_force) mujoco_tor = interpolate_torsional_friction(samples, *r.mujoco_force);
+
+  // the report, complete before anything is written
+  std::string report;
+  if (r.json) {
+    nlohmann::json j;
+    nlohmann::json samples_json = nlohmann::json::array();
+    for (const Sample& s : samples) samples_json.push_back(sample_json(s, r, finger));
+    if (samples.size() == 1) j = samples_json[0];
+    j["samples"] = samples_json;
+    if (samples.size() > 1) j["fit"] = fits_json(fits, r.mu);
+    nlohmann::json inputs;
+    inputs["finger"] = r.finger_name;
+    inputs["radius"] = r.finger == FingerKind::kSphere ? nlohmann::json(r.radius) : nullptr;
+    inputs["location"] = r.finger == FingerKind::kPad ? nlohmann::json(fem::to_string(r.location))
+                                                      : nullptr;
+    inputs["mesh_file"] = r.finger == FingerKind::kFile ? nlohmann::json(r.mesh_file) : nullptr;
+    inputs["youngs_modulus"] = r.material.youngs_modulus;
+    inputs["poissons_ratio"] = r.material.poissons_ratio;
+    inputs["material"] = fem::to_string(r.model);
+    inputs["contact_method"] = fem::to_string(r.method);
+    inputs["mu"] = r.mu;
+    inputs["forces"] = r.forces;
+    inputs["resolution"] = optional_json(r.resolution);
+    inputs["max_iterations"] =
+        r.max_iterations > 0 ? nlohmann::json(r.max_iterations) : nlohmann::json(nullptr);
+    inputs["load_steps"] = r.load_steps;
+    inputs["smoothing"] =
+        r.method == fem::ContactMethod::kSmoothed ? nlohmann::json(r.smoothing) : nullptr;
+    j["inputs"] = std::move(inputs);
+    const fem::TetMesh& mesh = solver.mesh();
+    j["mesh"] = {{"nodes", mesh.num_nodes()},
+                 {"tets", mesh.num_tets()},
+                 {"fixed_nodes", mesh.fixed_nodes().size()},
+                 {"boundary_nodes", mesh.boundary_nodes().size()},
+                 {"expected_contact_radius", optional_json(finger.expected_contact_radius)},
+                 {"contact_zone_element_size", optional_json(finger.zone_element_size)}};
+    j["plane"] = {{"point", vec_json(plane.point)}, {"normal", vec_json(plane.normal.normalized())}};
+    if (finger.site) {
+      j["pad_site"] = {{"point", vec_json(finger.site->point)},
+                       {"normal", vec_json(finger.site->normal)},
+                       {"radius_along", finger.site->radius_along},
+                       {"radius_across", finger.site->radius_across},
+                       {"effective_radius", finger.site->effective_radius}};
+    }
+    j["solver"] = {{"name", solver.name()},
+                   {"sparse_solver", fem::LinearContactSolver::sparse_solver_name()},
+                   {"factorization_seconds", optional_json(solver.factorization_seconds())},
+                   {"seconds", seconds}};
+    if (mujoco_tor) {
+      j["mujoco"] = {{"normal_force", *r.mujoco_force},
+                     {"torsional_friction", *mujoco_tor},
+                     {"mu", r.mu},
+                     {"snippet", mujoco_snippet(r.mu, *mujoco_tor)}};
+    }
+    report = j.dump(2) + "\n";
+  } else {
+    std::ostringstream table;
+    print_table(table, samples, r, finger, solver, fits, mujoco_tor);
+    report = table.str();
+  }
+
+  // files: all or nothing
+  StagedFiles files;
+  if (!r.csv.empty()) files.write_text("--csv", r.csv, csv_table(samples));
+  if (!r.plot.empty()) files.write_text("--plot", r.plot, torque_plot(samples, r, finger));
+  if (!r.vtu.empty()) {
+    const std::string temporary = files.stage("--vtu", r.vtu);
+    try {
+      fem::write_vtu(temporary, solver.mesh(), r.material, samples.back().result);
+    } catch (const InvalidInput&) {
+      reject("--vtu", fmt::format("cannot write \"{}\"; check the permissions", r.vtu));
+    }
+  }
+  files.commit();
+  out << report;
+  return kExitOk;
+}
+
+}  // namespace softgrasp::cli

@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// `softgrasp contact`: a soft fingertip (FEM) pressed on a rigid plane at one force or a force
+/// sweep: contact patch, pressure, max torsional friction τ_max and e_z (paper §III-C, §IV-B,
+/// Fig. 3), power-law fits, and exports for simulators (docs/cli.md).
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace softgrasp::cli {
+
+/// Exit status when a contact solve did not converge (or inverted an element): the message names
+/// the force, the solver status and its residual; nothing is printed on stdout or written.
+inline constexpr int kExitNotConverged = 3;
+
+/// The raw option strings of `softgrasp contact` (validated by run_contact, so every error names
+/// its option and value in one line).
+struct ContactArgs {
+  std::string finger = "sphere";
+  std::string radius;
+  std::string location;
+  std::string plane_normal;
+  std::string youngs;
+  std::string poisson;
+  std::string material;
+  std::string contact_method;
+  std::string mu;
+  std::string force;
+  std::string forces;
+  std::string resolution;
+  std::string max_iterations;
+  std::string load_steps;
+  std::string smoothing;
+  std::string vtu;
+  std::string plot;
+  std::string csv;
+  std::string mujoco_force;
+  bool json = false;
+};
+
+/// Registers the `contact` subcommand on `app`, storing the option strings in `args`.
+CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& args);
+
+/// Runs the command after parsing. Returns kExitOk, or kExitNotConverged after one line on `err`.
+/// @throws InvalidInput (exit 2) naming the option and value, before anything is written.
+int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err);
+
+/// Least-squares fit of y = c·x^p in log space (x, y > 0, at least 2 distinct x).
+struct PowerLawFit {
+  double coefficient = 0.0;   ///< c
+  double exponent = 0.0;      ///< p
+  double rms_residual = 0.0;  ///< √(mean (ln y − ln c − p ln x)²), dimensionless
+};
+
+/// @throws InvalidInput if fewer than 2 distinct x or a non-positive value.
+PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace softgrasp::cli

@@ -1,0 +1,336 @@
+// LinearContactSolver::solve against a RigidSurface (plane, sphere, cylinder): sequential
+// linearisation of the signed-distance gap, each linearised problem solved exactly by the
+// condensed primal–dual active set with per-node contact normals.
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "contact_patch_internal.hpp"
+#include "linear_contact_impl.hpp"
+#include "softgrasp/core/error.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
+
+namespace softgrasp::fem {
+
+void LinearContactSolver::Impl::ensure_blocks(const std::vector<int>& nodes, int* solves) {
+  std::vector<int> missing;
+  for (int j : nodes) {
+    if (blocks.find(j) == blocks.end()) missing.push_back(j);
+  }
+  const Eigen::Index nc = static_cast<Eigen::Index>(candidates.size());
+  constexpr std::size_t kBatch = 22;  // 66 right-hand sides per solve
+  for (std::size_t start = 0; start < missing.size(); start += kBatch) {
+    const std::size_t count = std::min(kBatch, missing.size() - start);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(num_free, static_cast<Eigen::Index>(3 * count));
+    for (std::size_t c = 0; c < count; ++c) {
+      const int j = missing[start + c];
+      for (int k = 0; k < 3; ++k) {
+        const int f = free_index[static_cast<std::size_t>(3 * j + k)];
+        if (f >= 0) rhs(f, static_cast<Eigen::Index>(3 * c) + k) = 1.0;
+      }
+    }
+    const Eigen::MatrixXd w = solve_free(rhs);
+    *solves += static_cast<int>(3 * count);
+    for (std::size_t c = 0; c < count; ++c) {
+      Eigen::MatrixXd block = Eigen::MatrixXd::Zero(3 * nc, 3);
+      for (Eigen::Index i = 0; i < nc; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          const int f =
+              free_index[static_cast<std::size_t>(3 * candidates[static_cast<std::size_t>(i)] + k)];
+          if (f < 0) continue;
+          for (int l = 0; l < 3; ++l) {
+            block(3 * i + k, l) = w(f, static_cast<Eigen::Index>(3 * c) + l);
+          }
+        }
+      }
+      blocks.emplace(missing[start + c], std::move(block));
+    }
+  }
+}
+
+namespace {
+
+void check_surface_options(const SurfaceContactOptions& o) {
+  if (!std::isfinite(o.normal_force) || !(o.normal_force > 0.0)) {
+    throw InvalidInput(fmt::format(
+        "SurfaceContactOptions.normal_force: must be > 0 (N), got {}; the finger must press on "
+        "the rigid body",
+        o.normal_force));
+  }
+  if (!std::isfinite(o.friction_coefficient) || o.friction_coefficient < 0.0) {
+    throw InvalidInput(
+        fmt::format("SurfaceContactOptions.friction_coefficient: must be >= 0, got {}",
+                    o.friction_coefficient));
+  }
+  if (!o.approach_direction.allFinite() || !(o.approach_direction.norm() > 0.0)) {
+    throw InvalidInput(fmt::format(
+        "SurfaceContactOptions.approach_direction: must be finite and non-zero, got ({}, {}, {}); "
+        "give the direction in which the rigid body moves toward the finger",
+        o.approach_direction.x(), o.approach_direction.y(), o.approach_direction.z()));
+  }
+  if (o.max_iterations < 1) {
+    throw InvalidInput(fmt::format("SurfaceContactOptions.max_iterations: must be >= 1, got {}",
+                                   o.max_iterations));
+  }
+  if (o.max_linearizations < 1) {
+    throw InvalidInput(fmt::format("SurfaceContactOptions.max_linearizations: must be >= 1, got {}",
+                                   o.max_linearizations));
+  }
+  if (!std::isfinite(o.geometry_tolerance) || !(o.geometry_tolerance > 0.0) ||
+      o.geometry_tolerance > 1e-3) {
+    throw InvalidInput(
+        fmt::format("SurfaceContactOptions.geometry_tolerance: must be in (0, 1e-3], got {}",
+                    o.geometry_tolerance));
+  }
+}
+
+}  // namespace
+
+PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
+                                              const SurfaceContactOptions& options) {
+  Impl& s = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(surface, "RigidSurface");
+  check_surface_options(options);
+  const Vec3 d = options.approach_direction.normalized();
+  const double F = options.normal_force;
+  const double tol = options.geometry_tolerance;
+  PlaneContactResult result;
+  const Eigen::Index n = s.mesh.num_nodes();
+  result.displacement = PointMatrix::Zero(n, 3);
+  result.traction = Eigen::VectorXd::Zero(n);
+  result.gap = Eigen::VectorXd::Zero(n);
+  result.contact_normal = PointMatrix::Zero(n, 3);
+  result.in_contact.assign(static_cast<std::size_t>(n), 0);
+  if (!s.cholesky.ok() || s.candidates.empty()) {
+    result.status = SolveStatus::kFactorizationFailed;
+    return result;
+  }
+  const std::size_t nc = s.candidates.size();
+  const Eigen::Index nci = static_cast<Eigen::Index>(nc);
+  auto node_of = [&](int c) { return s.candidates[static_cast<std::size_t>(c)]; };
+  auto rest = [&](int c) -> Vec3 { return s.mesh.nodes().row(node_of(c)).transpose(); };
+
+  // the state: candidate displacements u (3·nc, from the condensed solve) and the approach δ
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * nci);
+  double delta = 0.0;
+  // the linearisation at the state: g_i ≈ ḡ_i + m_i·u_i − c_i δ, c_i = m_i·d
+  PointMatrix normal(nci, 3);
+  Eigen::VectorXd g_bar(nci), c_dot(nci), g_true(nci);
+  auto linearise = [&]() {
+    for (Eigen::Index c = 0; c < nci; ++c) {
+      const Vec3 uc = u.segment<3>(3 * c);
+      const SurfacePoint sp =
+          closest_surface_point(surface, rest(static_cast<int>(c)) + uc - delta * d, d);
+      normal.row(c) = sp.normal.transpose();
+      g_true(c) = sp.signed_distance;
+      c_dot(c) = sp.normal.dot(d);
+      g_bar(c) = sp.signed_distance - sp.normal.dot(uc) + c_dot(c) * delta;
+    }
+  };
+  linearise();
+  // round-off floor of φ: it is computed from coordinates of size geometry_scale (a 1 km ball
+  // loses 1e-13 m to cancellation in |y − c| − R)
+  const double geometry_scale = s.mesh.nodes().cwiseAbs().maxCoeff() + surface.point.norm() +
+                                (surface.shape == RigidSurfaceShape::kPlane ? 0.0 : surface.radius);
+  const double rounding = 1e-14 * geometry_scale;
+
+  // start from the candidate(s) closest to the rigid body
+  const double g_min = g_true.minCoeff();
+  std::vector<int> active;
+  for (Eigen::Index c = 0; c < nci; ++c) {
+    if (g_true(c) <= g_min + 1e-9 * s.length_scale) active.push_back(static_cast<int>(c));
+  }
+
+  Eigen::VectorXd lambda_active;
+  std::vector<int> solved_set;
+  PointMatrix used_normal = normal;  // the normals the last linearised solve used
+  bool converged = false;
+  bool failed = false;
+  result.iterations = 0;
+  for (int lin = 1; lin <= options.max_linearizations + 1 && !failed; ++lin) {
+    if (lin > 1) {
+      // geometry settled: the contact normals at the new state equal those the forces used,
+      // and the true gaps of the contact nodes vanish (the linearisation is consistent)
+      linearise();
+      double normal_change = 0.0;
+      double active_gap = 0.0;
+      for (int c : solved_set) {
+        normal_change = std::max(normal_change, (normal.row(c) - used_normal.row(c)).norm());
+        active_gap = std::max(active_gap, std::abs(g_true(c)));
+      }
+      if (normal_change <= tol && active_gap <= tol * std::abs(delta) + rounding) {
+        converged = true;
+        break;
+      }
+      if (lin > options.max_linearizations) break;
+    }
+    used_normal = normal;
+    ++result.linearizations;
+    // primal–dual active set on the linearised problem: on A solve
+    // G_AA λ_A − c_A δ = −ḡ_A, c_Aᵀλ_A = F (G_ij = m_iᵀ K⁻¹_ij m_j); then
+    // A ← {i ∈ A : λ_i > 0} ∪ {i ∉ A : g_i < 0}
+    std::set<std::vector<int>> seen;
+    bool cautious = false;
+    bool set_converged = false;
+    for (int it = 1; it <= options.max_iterations; ++it) {
+      ++result.iterations;
+      std::vector<int> nodes;
+      for (int c : active) nodes.push_back(node_of(c));
+      s.ensure_blocks(nodes, &result.linear_solves);
+      const Eigen::Index na = static_cast<Eigen::Index>(active.size());
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(na + 1, na + 1);
+      Eigen::VectorXd rhs(na + 1);
+      for (Eigen::Index b = 0; b < na; ++b) {
+        const int cb = active[static_cast<std::size_t>(b)];
+        const Eigen::MatrixXd& block = s.blocks.at(nodes[static_cast<std::size_t>(b)]);
+        const Vec3 mb = normal.row(cb).transpose();
+        for (Eigen::Index a = 0; a < na; ++a) {
+          const int ca = active[static_cast<std::size_t>(a)];
+          M(a, b) = normal.row(ca).transpose().dot(block.block<3, 3>(3 * ca, 0) * mb);
+        }
+        M(b, na) = -c_dot(cb);
+        M(na, b) = c_dot(cb);
+        rhs(b) = -g_bar(cb);
+      }
+      rhs(na) = F;
+      M.topLeftCorner(na, na) =
+          0.5 * (M.topLeftCorner(na, na) + M.topLeftCorner(na, na).transpose()).eval();
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+      const Eigen::VectorXd x = lu.solve(rhs);
+      if (!x.allFinite() || (M * x - rhs).norm() > 1e-8 * (rhs.norm() + 1e-300)) {
+        result.status = SolveStatus::kSingularContact;
+        failed = true;
+        break;
+      }
+      lambda_active = x.head(na);
+      solved_set = active;
+      delta = x(na);
+      // displacements and linearised gaps of all candidates
+      u.setZero();
+      for (Eigen::Index b = 0; b < na; ++b) {
+        const int cb = active[static_cast<std::size_t>(b)];
+        const Vec3 fb = lambda_active(b) * normal.row(cb).transpose();
+        u.noalias() += s.blocks.at(nodes[static_cast<std::size_t>(b)]) * fb;
+      }
+      Eigen::VectorXd g(nci);
+      for (Eigen::Index c = 0; c < nci; ++c) {
+        g(c) = g_bar(c) + normal.row(c).transpose().dot(u.segment<3>(3 * c)) - c_dot(c) * delta;
+      }
+      const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
+      std::vector<int> next;
+      std::vector<char> is_active(nc, 0);
+      Eigen::Index most_negative = -1;
+      for (Eigen::Index b = 0; b < na; ++b) {
+        is_active[static_cast<std::size_t>(active[static_cast<std::size_t>(b)])] = 1;
+        if (lambda_active(b) <= 0.0 &&
+            (most_negative < 0 || lambda_active(b) < lambda_active(most_negative))) {
+          most_negative = b;
+        }
+      }
+      for (Eigen::Index b = 0; b < na; ++b) {
+        const bool keep = cautious ? b != most_negative : lambda_active(b) > 0.0;
+        if (keep) next.push_back(active[static_cast<std::size_t>(b)]);
+      }
+      // deepest penetrations enter first, at most 2|A| + 4 per iteration (as in the plane solve)
+      std::vector<std::pair<double, int>> entering;
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double gc = g(static_cast<Eigen::Index>(c));
+        if (!is_active[c] && gc < -gap_tol) entering.emplace_back(gc, static_cast<int>(c));
+      }
+      std::sort(entering.begin(), entering.end());
+      const std::size_t cap = 2 * active.size() + 4;
+      if (entering.size() > cap) entering.resize(cap);
+      for (const auto& e : entering) next.push_back(e.second);
+      std::sort(next.begin(), next.end());
+      if (next == active) {
+        set_converged = true;
+        break;
+      }
+      if (next.empty()) next.push_back(active.front());
+      if (!seen.insert(active).second) cautious = true;
+      active.swap(next);
+    }
+    if (!failed && !set_converged) {
+      result.status = SolveStatus::kMaxIterations;
+      failed = true;
+    }
+  }
+  if (!failed) result.status = converged ? SolveStatus::kConverged : SolveStatus::kMaxIterations;
+  result.approach = delta;
+
+  // displacement from one solve with the contact forces λ_i m_i; tractions, gaps, residuals
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(s.num_free);
+  for (std::size_t b = 0; b < solved_set.size(); ++b) {
+    const int c = solved_set[b];
+    const int node = node_of(c);
+    const double lam = lambda_active(static_cast<Eigen::Index>(b));
+    result.traction(node) = lam;
+    result.in_contact[static_cast<std::size_t>(node)] = 1;
+    for (int k = 0; k < 3; ++k) {
+      const int fi = s.free_index[static_cast<std::size_t>(3 * node + k)];
+      if (fi >= 0) f(fi) += lam * used_normal(c, k);
+    }
+  }
+  const Eigen::VectorXd u_free = s.cholesky.solve(f);
+  ++result.linear_solves;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const int fi = s.free_index[static_cast<std::size_t>(3 * i + k)];
+      if (fi >= 0) result.displacement(i, k) = u_free(fi);
+    }
+    const SurfacePoint sp = closest_surface_point(
+        surface,
+        s.mesh.nodes().row(i).transpose() + result.displacement.row(i).transpose() - delta * d, d);
+    result.gap(i) = sp.signed_distance;
+    const int c = s.candidate_pos[static_cast<std::size_t>(i)];
+    // the force directions of contact nodes; elsewhere the normal at the closest point
+    result.contact_normal.row(i) = c >= 0 && result.in_contact[static_cast<std::size_t>(i)]
+                                       ? Vec3(used_normal.row(c).transpose())
+                                       : sp.normal;
+  }
+  {
+    Eigen::VectorXd u_full(3 * n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      u_full.segment<3>(3 * i) = result.displacement.row(i).transpose();
+    const Eigen::VectorXd Ku = s.K * u_full;
+    double r2 = 0.0;
+    for (Eigen::Index dof = 0; dof < 3 * n; ++dof) {
+      const int fi = s.free_index[static_cast<std::size_t>(dof)];
+      if (fi >= 0) r2 += std::pow(Ku(dof) - f(fi), 2);
+    }
+    result.equilibrium_residual = std::sqrt(r2) / std::max(f.norm(), 1e-300);
+  }
+  double residual = 0.0;
+  const double gap_scale = std::max(std::abs(delta), 1e-12 * s.length_scale);
+  for (int node : s.candidates) {
+    const double lam = result.traction(node) / F;
+    const double gn = result.gap(node) / gap_scale;
+    residual = std::max(residual, std::abs(std::min(lam, gn)));
+  }
+  result.residual = residual;
+
+  // contact patch in the tangent plane of the displaced surface at the COP
+  if (result.status == SolveStatus::kConverged) {
+    internal::PatchGeometry geometry;
+    geometry.normal = [&result](int node) -> Vec3 {
+      return result.contact_normal.row(node).transpose();
+    };
+    geometry.project = [&](const Vec3& x) {
+      SurfacePoint sp = closest_surface_point(surface, x - delta * d, d);
+      sp.point += delta * d;
+      return sp;
+    };
+    internal::measure_patch(s.mesh, s.K, geometry, options.friction_coefficient, F, &result);
+  }
+  result.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace softgrasp::fem

@@ -1,0 +1,1 @@
+target_sources(softgrasp PRIVATE paper_experiment.cpp)

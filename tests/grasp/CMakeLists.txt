@@ -1,0 +1,1 @@
+softgrasp_add_test(test_grasp paper_experiment_test.cpp)
