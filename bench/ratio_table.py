@@ -1,13 +1,18 @@
-"""Ratio table of ours vs brute force from Google Benchmark JSON (standard library only)."""
+"""Ratio table of ours vs brute force from Google Benchmark JSON files (standard library only).
+
+Usage: ratio_table.py RESULTS.json [MORE.json ...]
+"""
 import json
 import sys
 
 
-def main(path):
-    with open(path) as f:
-        data = json.load(f)
+def main(paths):
+    benchmarks = []
+    for path in paths:  # later files override earlier ones for the same benchmark
+        with open(path) as f:
+            benchmarks += json.load(f)["benchmarks"]
     rows = {}
-    for b in data["benchmarks"]:
+    for b in benchmarks:
         name = b["name"]  # e.g. BM_Epsilon/l1_soft/4
         fn, case, n = name.split("/")[:3]
         brute = fn.endswith("BruteForce")
@@ -34,4 +39,4 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1:])

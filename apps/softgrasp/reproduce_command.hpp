@@ -16,12 +16,12 @@ namespace softgrasp::cli {
 /// The raw option strings of `softgrasp reproduce` (validated by run_reproduce).
 struct ReproduceArgs {
   std::string out;
-  std::string forces = "0.5:25:11";
+  std::string forces = "0.5:25:50";
   std::string force = "5";
   std::string cube_edge = "0.05";
   std::string mu = "1";
   std::string material = "linear";
-  std::string resolution = "3";
+  std::string resolution = "5";
   std::string max_iterations;
   bool quiet = false;
 };

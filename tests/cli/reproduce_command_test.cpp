@@ -18,13 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int status = 0;
   std::string out;
   std::string err;
 };
 
-Run run_cli(std::vector<std::string> args) {
+CliRun run_cli(std::vector<std::string> args) {
   args.insert(args.begin(), "softgrasp");
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
@@ -61,7 +61,7 @@ bool no_staging_left(const fs::path& dir) {
 
 TEST(CliReproduce, WritesTheReportAndEveryFile) {
   const fs::path dir = fresh_dir("coarse");
-  const Run r = run_cli({"reproduce", "--out", dir.string(), "--forces", "1:9:3", "--force",
+  const CliRun r = run_cli({"reproduce", "--out", dir.string(), "--forces", "1:9:3", "--force",
                          "5", "--resolution", "2"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("reproduce: flat"), std::string::npos);  // progress lines
@@ -89,7 +89,9 @@ TEST(CliReproduce, WritesTheReportAndEveryFile) {
   }
   for (const char* key : {"forces", "epsilon_l1", "epsilon_linf", "volume_l1"}) {
     EXPECT_EQ(j["fig5"][key].size(), 3u) << key;
-    if (std::string(key) != "forces") EXPECT_EQ(j["fig5"]["point_contact"][key].size(), 3u);
+    if (std::string(key) != "forces") {
+      EXPECT_EQ(j["fig5"]["point_contact"][key].size(), 3u);
+    }
   }
   // rigid point contacts: the same at every force
   const auto& pe = j["fig5"]["point_contact"]["epsilon_l1"];
@@ -108,7 +110,7 @@ TEST(CliReproduce, WritesTheReportAndEveryFile) {
 }
 
 void expect_invalid(const std::vector<std::string>& args, const std::string& fragment) {
-  const Run r = run_cli(args);
+  const CliRun r = run_cli(args);
   EXPECT_EQ(r.status, kExitInvalidInput) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
@@ -140,7 +142,7 @@ TEST(CliReproduce, RejectsAnOutputThatIsAFile) {
 
 TEST(CliReproduce, NonConvergedTableSolveExitsThree) {
   const fs::path dir = fresh_dir("not_converged");
-  const Run r = run_cli({"reproduce", "--out", dir.string(), "--forces", "5:5:1", "--resolution",
+  const CliRun r = run_cli({"reproduce", "--out", dir.string(), "--forces", "5:5:1", "--resolution",
                          "1.5", "--max-iterations", "1", "--quiet"});
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;

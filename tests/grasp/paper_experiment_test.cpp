@@ -18,7 +18,6 @@ PaperExperimentOptions coarse_options() {
   o.pad.elements_across_contact = 2.0;
   o.pad.growth = 1.0;
   o.wrench_sets.ellipsoid_points = 20;
-  o.max_hull_points = 1000;
   return o;
 }
 
@@ -53,7 +52,9 @@ TEST(GraspPaperExperiment, PointContactQualityDoesNotDependOnForce) {
       EXPECT_NEAR(*q.point.epsilon_l1, *first.epsilon_l1, 1e-12);
       EXPECT_NEAR(*q.point.epsilon_linf, *first.epsilon_linf, 1e-12);
       ASSERT_EQ(q.point.volume_l1.has_value(), first.volume_l1.has_value());
-      if (q.point.volume_l1) EXPECT_NEAR(*q.point.volume_l1, *first.volume_l1, 1e-12);
+      if (q.point.volume_l1) {
+        EXPECT_NEAR(*q.point.volume_l1, *first.volume_l1, 1e-12);
+      }
     }
     // two opposing point contacts cannot resist torsion about the grasp axis (REFERENCES §2)
     EXPECT_NEAR(*first.epsilon_l1, 0.0, 1e-12);

@@ -15,6 +15,10 @@ class InvalidInput : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// Throws InvalidInput("<field>: must be finite and >= 0<unit>, got <value>") unless value is
+/// finite and non-negative; `unit` is e.g. " (a length in m)".
+void require_finite_nonnegative(double value, const char* field, const char* unit = "");
+
 namespace internal {
 [[noreturn]] void fail_check(const char* condition, const char* file, int line,
                              const std::string& detail);

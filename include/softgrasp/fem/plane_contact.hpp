@@ -49,7 +49,8 @@ struct PlaneContactOptions {
 
 /// The contact patch measured from a converged solution (all in SI units, world frame unless
 /// stated). The plane frame has origin at the pressure centre, axes (t1, t2) built from
-/// n = −m by the canonical rule of REFERENCES §1.
+/// n = −m by the canonical rule of REFERENCES §1; against a curved RigidSurface, "the plane" is
+/// the displaced surface's tangent plane at the COP and m its normal there.
 struct ContactPatch {
   std::vector<int> nodes;       ///< nodes in contact (λ > 0, g = 0), sorted
   std::vector<int> hull_nodes;  ///< nodes of the convex boundary, counter-clockwise in (t1, t2)

@@ -61,7 +61,9 @@ struct PaperExperimentOptions {
   int max_iterations = 60;  ///< active set (linear) or Newton per load step (neo-Hookean), ≥ 1
   int load_steps = 4;       ///< neo-Hookean only: force ramp steps, ≥ 1
   WrenchSetOptions wrench_sets;   ///< linearisation of cones and ellipsoids
-  std::int64_t max_hull_points = 4000;  ///< largest Qhull point set for one volume (L∞ may exceed)
+  /// Largest Qhull point set for one volume: the L∞ volume of two finite-area contacts (≈ 2.4k
+  /// points after pruning) exceeds it and is null with the reason (it costs ≈ 10 s per grasp).
+  std::int64_t max_hull_points = 500;
 };
 
 /// One FEM solve at one force and location, with what the grasp analysis took from it.

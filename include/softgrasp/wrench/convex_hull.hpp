@@ -30,9 +30,6 @@ struct ConvexHull {
 /// flat input as an error). Qhull runs with triangulated output ("Qt") and default merging.
 ConvexHull compute_convex_hull(const RowMatrixXd& points);
 
-/// Affine rank of the rows of `points` (relative tolerance 1e-9 of their extent).
-int affine_rank(const RowMatrixXd& points);
-
 /// An orthonormal basis (#r by d rows) of the affine span of the rows, and its origin (a row
 /// of the input). Used to hull point sets that are flat in their ambient space.
 struct AffineSpan {

@@ -19,26 +19,6 @@ void require_finite_point(const Vec3& p, const char* field) {
   }
 }
 
-void require_mu(double mu) {
-  if (!std::isfinite(mu) || mu < 0.0) {
-    throw InvalidInput(fmt::format("mu: must be finite and >= 0, got {}", mu));
-  }
-}
-
-void require_e_z(double e_z) {
-  if (!std::isfinite(e_z) || e_z < 0.0) {
-    throw InvalidInput(fmt::format("e_z: must be finite and >= 0 (a length in m), got {}", e_z));
-  }
-}
-
-ContactFrame frame_from(const Vec3& normal) {
-  if (!normal.allFinite() || !(normal.norm() > 0.0)) {
-    throw InvalidInput(fmt::format("normal: must be finite and non-zero, got [{}, {}, {}]",
-                                   normal.x(), normal.y(), normal.z()));
-  }
-  return ContactFrame::from_normal(normal);
-}
-
 }  // namespace
 
 std::string_view contact_model_name(ContactModel model) {
@@ -74,25 +54,25 @@ Contact::Contact(ContactModel model, const Vec3& position, const ContactFrame& f
 
 Contact Contact::point_with_friction(const Vec3& position, const Vec3& normal, double mu) {
   require_finite_point(position, "position");
-  const ContactFrame frame = frame_from(normal);
-  require_mu(mu);
+  const ContactFrame frame = ContactFrame::from_normal(normal);
+  require_finite_nonnegative(mu, "mu");
   return Contact(ContactModel::kPointWithFriction, position, frame, mu, 0.0, PointMatrix(0, 3));
 }
 
 Contact Contact::soft_finger(const Vec3& position, const Vec3& normal, double mu, double e_z) {
   require_finite_point(position, "position");
-  const ContactFrame frame = frame_from(normal);
-  require_mu(mu);
-  require_e_z(e_z);
+  const ContactFrame frame = ContactFrame::from_normal(normal);
+  require_finite_nonnegative(mu, "mu");
+  require_finite_nonnegative(e_z, "e_z", " (a length in m)");
   return Contact(ContactModel::kSoftFinger, position, frame, mu, e_z, PointMatrix(0, 3));
 }
 
 Contact Contact::finite_area(const Vec3& position, const Vec3& normal, double mu, double e_z,
                              const PointMatrix& patch) {
   require_finite_point(position, "position");
-  const ContactFrame frame = frame_from(normal);
-  require_mu(mu);
-  require_e_z(e_z);
+  const ContactFrame frame = ContactFrame::from_normal(normal);
+  require_finite_nonnegative(mu, "mu");
+  require_finite_nonnegative(e_z, "e_z", " (a length in m)");
   if (patch.rows() < 3) {
     throw InvalidInput(fmt::format(
         "boundary: a finite-area contact needs at least 3 patch points, got {}", patch.rows()));

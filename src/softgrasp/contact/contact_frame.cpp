@@ -12,7 +12,7 @@ ContactFrame ContactFrame::from_normal(const Vec3& normal) {
   const double length = normal.norm();
   if (!normal.allFinite() || !(length > 0.0)) {
     throw InvalidInput(fmt::format(
-        "contact normal: must be finite and non-zero, got [{}, {}, {}]", normal.x(), normal.y(),
+        "normal: must be finite and non-zero, got [{}, {}, {}]", normal.x(), normal.y(),
         normal.z()));
   }
   const Vec3 n = normal / length;

@@ -11,9 +11,7 @@ namespace softgrasp {
 
 PointMatrix friction_cone_edges(const ContactFrame& frame, double mu, int edges,
                                 Linearization linearization) {
-  if (!std::isfinite(mu) || mu < 0.0) {
-    throw InvalidInput(fmt::format("mu: must be finite and >= 0, got {}", mu));
-  }
+  require_finite_nonnegative(mu, "mu");
   if (edges < 3) {
     throw InvalidInput(fmt::format("cone edges: must be at least 3, got {}", edges));
   }

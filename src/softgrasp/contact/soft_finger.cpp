@@ -115,12 +115,8 @@ double circumscription_scale(const PointMatrix& directions) {
 
 ContactLoadMatrix soft_finger_loads(const ContactFrame& frame, double mu, double e_z, int points,
                                     EllipsoidPattern pattern, Linearization linearization) {
-  if (!std::isfinite(mu) || mu < 0.0) {
-    throw InvalidInput(fmt::format("mu: must be finite and >= 0, got {}", mu));
-  }
-  if (!std::isfinite(e_z) || e_z < 0.0) {
-    throw InvalidInput(fmt::format("e_z: must be finite and >= 0 (a length in m), got {}", e_z));
-  }
+  require_finite_nonnegative(mu, "mu");
+  require_finite_nonnegative(e_z, "e_z", " (a length in m)");
   const PointMatrix dirs = ellipsoid_directions(points, pattern);
   const double s =
       linearization == Linearization::kCircumscribed ? circumscription_scale(dirs) : 1.0;

@@ -111,8 +111,4 @@ AffineSpan compute_affine_span(const RowMatrixXd& points) {
   return span;
 }
 
-int affine_rank(const RowMatrixXd& points) {
-  return static_cast<int>(compute_affine_span(points).basis.rows());
-}
-
 }  // namespace softgrasp
