@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up and runs the main job: bash scripts/run.sh [softgrasp arguments...]
-# Until the paper reproduction lands (`softgrasp reproduce`, the grasp pipeline issue), the main
-# job evaluates the reference grasp of REFERENCES §2: two soft fingers on a 50 mm cube.
+# Without arguments the main job is the paper reproduction: `softgrasp reproduce --out
+# out/reproduce` (report.md, report.json, CSV tables and SVG figures; about half a minute).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -10,4 +10,4 @@ cmake --build --preset release -j "$(nproc)" --target softgrasp_app
 if (($#)); then
   exec build/release/softgrasp "$@"
 fi
-exec build/release/softgrasp quality examples/cube_two_soft_fingers.json
+exec build/release/softgrasp reproduce --out out/reproduce

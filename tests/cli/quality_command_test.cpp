@@ -9,25 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "testing/cli_runner.hpp"
 
 namespace softgrasp::cli {
 namespace {
 
-struct Outcome {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Outcome run_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "softgrasp");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out;
-  std::ostringstream err;
-  const int status = run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {status, out.str(), err.str()};
-}
+using Outcome = softgrasp::testing::CliOutcome;
+using softgrasp::testing::run_cli;
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "softgrasp_cli_test";
