@@ -52,7 +52,8 @@ using SupportFunction =
 struct DepthOptions {
   /// Convergence when h(u) − offset ≤ relative_tolerance · (largest point norm seen).
   double relative_tolerance = 1e-10;
-  int max_iterations = 200000;
+  /// Also bounded by the hull's capacity of 65 534 vertices (one per iteration).
+  int max_iterations = 60000;
 };
 
 /// Depth of the origin in the convex set whose support function is `support`. `seeds` are

@@ -30,6 +30,9 @@ class ExpandingHull {
     int generation = 0;  // bumped when the slot dies, so stale heap entries are skipped
   };
 
+  /// Vertex ids must fit the 16-bit fields of the packed sub-ridge keys.
+  static constexpr int kMaxVertices = 1 << 16;
+
   explicit ExpandingHull(double visibility_tolerance) : eps_(visibility_tolerance) {
     facets_.reserve(4096);
   }
@@ -136,13 +139,13 @@ class ExpandingHull {
       nf.vertex[D - 1] = pid;
       nf.neighbor[D - 1] = facets_[f].neighbor[k];
       for (int m = 0; m < D - 1; ++m) {
-        Link link{{}, static_cast<int>(h), m, stamp};  // local index until ids are assigned
-        std::uint64_t hash = 1469598103934665603ULL;
-        for (int j = 0, q = 0; j < D - 1; ++j) {
-          if (j == m) continue;
-          link.key[q++] = nf.vertex[j];
-          hash = (hash ^ static_cast<std::uint64_t>(nf.vertex[j])) * 1099511628211ULL;
+        // The D−2 vertex ids (< 2^16, see kMaxVertices) packed into one integer key.
+        Link link{0, static_cast<int>(h), m, stamp};  // local index until ids are assigned
+        for (int j = 0; j < D - 1; ++j) {
+          if (j != m) link.key = (link.key << 16) | static_cast<std::uint64_t>(nf.vertex[j]);
         }
+        std::uint64_t hash = link.key * 0x9E3779B97F4A7C15ULL;
+        hash ^= hash >> 29;
         for (size_t i = hash & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
           Link& entry = table_[i];
           if (entry.stamp != stamp) {
@@ -150,7 +153,7 @@ class ExpandingHull {
             ++unmatched;
             break;
           }
-          if (same_key(entry.key, link.key)) {
+          if (entry.key == link.key) {
             if (entry.slot < 0) return false;  // a third facet on one sub-ridge
             created[entry.facet].neighbor[entry.slot] = link.facet;
             nf.neighbor[m] = entry.facet;
@@ -299,17 +302,12 @@ class ExpandingHull {
   }
 
   struct Link {
-    std::array<int, D - 2> key{};  // the shared sub-ridge (the new point is implicit)
+    std::uint64_t key = 0;  // the shared sub-ridge, packed (the new point is implicit)
     int facet = -1;
     int slot = 0;
     int stamp = 0;  // insertion that wrote the entry
   };
-  static bool same_key(const std::array<int, D - 2>& a, const std::array<int, D - 2>& b) {
-    for (int j = 0; j < D - 2; ++j) {
-      if (a[j] != b[j]) return false;
-    }
-    return true;
-  }
+  static_assert(16 * (D - 2) <= 64, "sub-ridge keys pack 16-bit vertex ids");
   int stamp_ = 0;
 
   double eps_;
@@ -394,7 +392,8 @@ PolytopeDepth<D> compute_polytope_depth(const SupportFunction<D>& support,
       result.status = DepthStatus::kConverged;
       return result;
     }
-    if (iteration >= options.max_iterations) {
+    if (iteration >= options.max_iterations ||
+        hull.vertex_count() >= ExpandingHull<D>::kMaxVertices - 1) {
       result.status = DepthStatus::kIterationLimit;
       return result;
     }
