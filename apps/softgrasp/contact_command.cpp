@@ -1,4 +1,5 @@
 #include "contact_command.hpp"
+#include "option_parsing.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -49,67 +50,6 @@ constexpr double kMujocoRolling = 1e-4;
 enum class FingerKind { kSphere, kPad, kFile };
 
 // ---- option parsing ---------------------------------------------------------------------------
-
-[[noreturn]] void reject(const std::string& option, const std::string& what) {
-  throw InvalidInput(option + ": " + what);
-}
-
-double parse_number(const std::string& option, const std::string& text, const char* unit) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v)) {
-    reject(option, fmt::format("must be a finite number{}, got \"{}\"", unit, text));
-  }
-  return v;
-}
-
-int parse_count(const std::string& option, const std::string& text, int lo, int hi) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(begin, &end, 10);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || v < lo || v > hi) {
-    reject(option, fmt::format("must be an integer in [{}, {}], got \"{}\"", lo, hi, text));
-  }
-  return static_cast<int>(v);
-}
-
-double parse_positive(const std::string& option, const std::string& text, const char* unit) {
-  const double v = parse_number(option, text, unit);
-  if (!(v > 0.0)) reject(option, fmt::format("must be > 0{}, got {}", unit, text));
-  return v;
-}
-
-// "F0:F1:N": N forces evenly spaced from F0 to F1, both ends included.
-std::vector<double> parse_force_range(const std::string& text) {
-  const std::string option = "--forces";
-  const auto bad = [&](const std::string& why) {
-    reject(option, fmt::format("must be F0:F1:N with 0 < F0 <= F1 (N) and N in [1, {}] forces "
-                               "({}), got \"{}\"",
-                               kMaxForces, why, text));
-  };
-  const auto first = text.find(':');
-  const auto second = first == std::string::npos ? first : text.find(':', first + 1);
-  if (second == std::string::npos || text.find(':', second + 1) != std::string::npos) {
-    bad("need three fields separated by ':'");
-  }
-  double f0 = 0.0, f1 = 0.0;
-  int n = 0;
-  try {
-    f0 = parse_number(option, text.substr(0, first), "");
-    f1 = parse_number(option, text.substr(first + 1, second - first - 1), "");
-    n = parse_count(option, text.substr(second + 1), 1, kMaxForces);
-  } catch (const InvalidInput&) {
-    bad("a field is not a number");
-  }
-  if (!(f0 > 0.0)) bad("F0 must be > 0");
-  if (!(f1 >= f0)) bad("F1 must be >= F0");
-  if (n == 1 && f1 != f0) bad("N = 1 needs F0 = F1");
-  if (n > 1 && f1 == f0) bad("F0 = F1 needs N = 1");
-  return fem::evenly_spaced_forces(f0, f1, n);
-}
 
 Vec3 parse_vector(const std::string& option, const std::string& text) {
   Vec3 v;
@@ -234,7 +174,7 @@ ContactRequest parse_request(const ContactArgs& a) {
   }
   // forces
   if (!a.force.empty()) r.forces = {parse_positive("--force", a.force, " (N)")};
-  if (!a.forces.empty()) r.forces = parse_force_range(a.forces);
+  if (!a.forces.empty()) r.forces = parse_force_range("--forces", a.forces, kMaxForces);
   if (!a.resolution.empty()) {
     if (r.finger == FingerKind::kFile) {
       reject("--resolution", fmt::format("not used with a mesh file (its elements are given), "

@@ -1,4 +1,5 @@
 #include "reproduce_command.hpp"
+#include "option_parsing.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -40,73 +41,6 @@ constexpr int kMaxForces = 200;
 // Paper Table I (grasp quality, no normalisation stated), flat / intermediate / round.
 constexpr double kPaperTable1[] = {0.893, 0.828, 0.778};
 
-[[noreturn]] void reject(const std::string& option, const std::string& what) {
-  throw InvalidInput(fmt::format("{}: {}", option, what));
-}
-
-double parse_number(const std::string& option, const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v)) {
-    reject(option, fmt::format("must be a finite number, got \"{}\"", text));
-  }
-  return v;
-}
-
-double parse_positive(const std::string& option, const std::string& text) {
-  const double v = parse_number(option, text);
-  if (!(v > 0.0)) reject(option, fmt::format("must be > 0, got {}", text));
-  return v;
-}
-
-int parse_count(const std::string& option, const std::string& text, int lo, int hi) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(begin, &end, 10);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || v < lo || v > hi) {
-    reject(option, fmt::format("must be an integer in [{}, {}], got \"{}\"", lo, hi, text));
-  }
-  return static_cast<int>(v);
-}
-
-// "F0:F1:N": N forces evenly spaced from F0 to F1, both ends included.
-std::vector<double> parse_force_range(const std::string& text) {
-  const std::string option = "--forces";
-  const auto bad = [&](const std::string& why) {
-    reject(option, fmt::format("must be F0:F1:N with 0 < F0 <= F1 (N) and N in [1, {}] ({}), "
-                               "got \"{}\"",
-                               kMaxForces, why, text));
-  };
-  const auto first = text.find(':');
-  const auto second = first == std::string::npos ? first : text.find(':', first + 1);
-  if (second == std::string::npos || text.find(':', second + 1) != std::string::npos) {
-    bad("need three fields separated by ':'");
-  }
-  double f0 = 0.0;
-  double f1 = 0.0;
-  int n = 0;
-  try {
-    f0 = parse_number(option, text.substr(0, first));
-    f1 = parse_number(option, text.substr(first + 1, second - first - 1));
-    n = parse_count(option, text.substr(second + 1), 1, kMaxForces);
-  } catch (const InvalidInput&) {
-    bad("a field is not a number");
-  }
-  if (!(f0 > 0.0)) bad("F0 must be > 0");
-  if (!(f1 >= f0)) bad("F1 must be >= F0");
-  if (n == 1 && f1 != f0) bad("N = 1 needs F0 = F1");
-  if (n > 1 && f1 == f0) bad("F0 = F1 needs N = 1");
-  std::vector<double> forces(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    forces[static_cast<std::size_t>(i)] =
-        n == 1 ? f0 : f0 + (f1 - f0) * static_cast<double>(i) / static_cast<double>(n - 1);
-  }
-  forces.back() = f1;
-  return forces;
-}
 
 // The output directory, written through a temporary sibling "DIR.tmp-XXXXXX": every file is
 // written there first and renamed into DIR once all of them are complete; the temporary is
@@ -252,7 +186,7 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
   const auto start = std::chrono::steady_clock::now();
   // validate every option before any work
   grasp::PaperExperimentOptions o;
-  o.forces = parse_force_range(a.forces);
+  o.forces = parse_force_range("--forces", a.forces, kMaxForces);
   o.table_force = parse_positive("--force", a.force);
   o.cube_edge = parse_positive("--cube-edge", a.cube_edge);
   o.friction_coefficient = parse_number("--mu", a.mu);
