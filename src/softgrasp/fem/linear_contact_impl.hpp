@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "softgrasp/fem/plane_contact.hpp"
@@ -74,5 +75,43 @@ struct LinearContactSolver::Impl {
     }
   }
 };
+
+/// One primal–dual active-set update, shared by the plane and curved-surface solves: keep the
+/// active nodes with λ > 0 (in `cautious` mode, drop only the most negative one: anti-cycling),
+/// then add the candidates that penetrate (gap < −gap_tol), deepest first and at most 2|A| + 4
+/// per iteration — a too-small set overshoots the approach (one node is a point load), and a
+/// pure PDAS step would add every node pushed through the surface, each costing flexibility
+/// columns. Returns the sorted next set.
+inline std::vector<int> next_active_set(const std::vector<int>& active,
+                                        const Eigen::VectorXd& lambda_active,
+                                        const Eigen::VectorXd& gap, double gap_tol, bool cautious) {
+  const auto nc = static_cast<std::size_t>(gap.size());
+  const auto na = static_cast<Eigen::Index>(active.size());
+  std::vector<int> next;
+  std::vector<char> is_active(nc, 0);
+  Eigen::Index most_negative = -1;
+  for (Eigen::Index b = 0; b < na; ++b) {
+    is_active[static_cast<std::size_t>(active[static_cast<std::size_t>(b)])] = 1;
+    if (lambda_active(b) <= 0.0 &&
+        (most_negative < 0 || lambda_active(b) < lambda_active(most_negative))) {
+      most_negative = b;
+    }
+  }
+  for (Eigen::Index b = 0; b < na; ++b) {
+    const bool keep = cautious ? b != most_negative : lambda_active(b) > 0.0;
+    if (keep) next.push_back(active[static_cast<std::size_t>(b)]);
+  }
+  std::vector<std::pair<double, int>> entering;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const double gc = gap(static_cast<Eigen::Index>(c));
+    if (!is_active[c] && gc < -gap_tol) entering.emplace_back(gc, static_cast<int>(c));
+  }
+  std::sort(entering.begin(), entering.end());
+  const std::size_t cap = 2 * active.size() + 4;
+  if (entering.size() > cap) entering.resize(cap);
+  for (const auto& e : entering) next.push_back(e.second);
+  std::sort(next.begin(), next.end());
+  return next;
+}
 
 }  // namespace softgrasp::fem

@@ -223,31 +223,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
         g(c) = g_bar(c) + normal.row(c).transpose().dot(u.segment<3>(3 * c)) - c_dot(c) * delta;
       }
       const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
-      std::vector<int> next;
-      std::vector<char> is_active(nc, 0);
-      Eigen::Index most_negative = -1;
-      for (Eigen::Index b = 0; b < na; ++b) {
-        is_active[static_cast<std::size_t>(active[static_cast<std::size_t>(b)])] = 1;
-        if (lambda_active(b) <= 0.0 &&
-            (most_negative < 0 || lambda_active(b) < lambda_active(most_negative))) {
-          most_negative = b;
-        }
-      }
-      for (Eigen::Index b = 0; b < na; ++b) {
-        const bool keep = cautious ? b != most_negative : lambda_active(b) > 0.0;
-        if (keep) next.push_back(active[static_cast<std::size_t>(b)]);
-      }
-      // deepest penetrations enter first, at most 2|A| + 4 per iteration (as in the plane solve)
-      std::vector<std::pair<double, int>> entering;
-      for (std::size_t c = 0; c < nc; ++c) {
-        const double gc = g(static_cast<Eigen::Index>(c));
-        if (!is_active[c] && gc < -gap_tol) entering.emplace_back(gc, static_cast<int>(c));
-      }
-      std::sort(entering.begin(), entering.end());
-      const std::size_t cap = 2 * active.size() + 4;
-      if (entering.size() > cap) entering.resize(cap);
-      for (const auto& e : entering) next.push_back(e.second);
-      std::sort(next.begin(), next.end());
+      std::vector<int> next = next_active_set(active, lambda_active, g, gap_tol, cautious);
       if (next == active) {
         set_converged = true;
         break;
