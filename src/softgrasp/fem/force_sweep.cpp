@@ -69,30 +69,32 @@ void check_forces(const std::vector<double>& forces) {
 
 }  // namespace
 
-ForceSweep sweep_forces(LinearContactSolver& solver, const RigidPlane& plane,
-                        const std::vector<double>& forces, const PlaneContactOptions& options) {
+namespace {
+
+// One solve per force with the shared factorization and cached columns of `solver`.
+template <typename Body, typename Options>
+ForceSweep sweep_with(LinearContactSolver& solver, const Body& body,
+                      const std::vector<double>& forces, Options options) {
   check_forces(forces);
   ForceSweep sweep;
   sweep.factorization_seconds = solver.factorization_seconds();
-  PlaneContactOptions o = options;
   for (double f : forces) {
-    o.normal_force = f;
-    sweep.points.push_back(to_sweep_point(solver.solve(plane, o), f));
+    options.normal_force = f;
+    sweep.points.push_back(to_sweep_point(solver.solve(body, options), f));
   }
   return sweep;
 }
 
+}  // namespace
+
+ForceSweep sweep_forces(LinearContactSolver& solver, const RigidPlane& plane,
+                        const std::vector<double>& forces, const PlaneContactOptions& options) {
+  return sweep_with(solver, plane, forces, options);
+}
+
 ForceSweep sweep_forces(LinearContactSolver& solver, const RigidSurface& surface,
                         const std::vector<double>& forces, const SurfaceContactOptions& options) {
-  check_forces(forces);
-  ForceSweep sweep;
-  sweep.factorization_seconds = solver.factorization_seconds();
-  SurfaceContactOptions o = options;
-  for (double f : forces) {
-    o.normal_force = f;
-    sweep.points.push_back(to_sweep_point(solver.solve(surface, o), f));
-  }
-  return sweep;
+  return sweep_with(solver, surface, forces, options);
 }
 
 }  // namespace softgrasp::fem

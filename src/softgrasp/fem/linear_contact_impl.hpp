@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <cmath>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -38,6 +39,33 @@ struct LinearContactSolver::Impl {
 
   // Solves K_ff w = f_f for a set of global load vectors given as free-DoF columns.
   Eigen::MatrixXd solve_free(const Eigen::MatrixXd& rhs) const { return cholesky.solve(rhs); }
+
+  // Fills result->equilibrium_residual (‖K_ff u_f − f_f‖/‖f_f‖ through the full K; fixed DoFs
+  // carry u = 0) and result->residual (max |min(λ_i/F, g_i/|δ|)| over candidates: the
+  // complementarity residual), from result's displacement, traction and gap.
+  void set_residuals(const Eigen::VectorXd& f, double F, double delta,
+                     PlaneContactResult* result) const {
+    const auto n = static_cast<Eigen::Index>(mesh.nodes().rows());
+    Eigen::VectorXd u_full(3 * n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      u_full.segment<3>(3 * i) = result->displacement.row(i).transpose();
+    }
+    const Eigen::VectorXd Ku = K * u_full;
+    double r2 = 0.0;
+    for (Eigen::Index dof = 0; dof < 3 * n; ++dof) {
+      const int fi = free_index[static_cast<std::size_t>(dof)];
+      if (fi >= 0) r2 += (Ku(dof) - f(fi)) * (Ku(dof) - f(fi));
+    }
+    result->equilibrium_residual = std::sqrt(r2) / std::max(f.norm(), 1e-300);
+    double residual = 0.0;
+    const double gap_scale = std::max(std::abs(delta), 1e-12 * length_scale);
+    for (int node : candidates) {
+      const double lam = result->traction(node) / F;
+      const double gn = result->gap(node) / gap_scale;
+      residual = std::max(residual, std::abs(std::min(lam, gn)));
+    }
+    result->residual = residual;
+  }
 
   // Computes the missing flexibility blocks of `nodes` (3 solves each, batched).
   void ensure_blocks(const std::vector<int>& nodes, int* solves);

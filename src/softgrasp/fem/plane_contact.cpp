@@ -392,27 +392,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
                           result.displacement.row(i).transpose() - plane.point) -
                     delta;
   }
-  {
-    // ‖K_ff u_f − f_f‖ / ‖f_f‖ through the full K (fixed DoFs carry u = 0)
-    Eigen::VectorXd u_full(3 * n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      u_full.segment<3>(3 * i) = result.displacement.row(i).transpose();
-    const Eigen::VectorXd Ku = s.K * u_full;
-    double r2 = 0.0;
-    for (Eigen::Index dof = 0; dof < 3 * n; ++dof) {
-      const int fi = s.free_index[static_cast<std::size_t>(dof)];
-      if (fi >= 0) r2 += std::pow(Ku(dof) - f(fi), 2);
-    }
-    result.equilibrium_residual = std::sqrt(r2) / std::max(f.norm(), 1e-300);
-  }
-  double residual = 0.0;
-  const double gap_scale = std::max(std::abs(delta), 1e-12 * s.length_scale);
-  for (int node : s.candidates) {
-    const double lam = result.traction(node) / F;
-    const double gn = result.gap(node) / gap_scale;
-    residual = std::max(residual, std::abs(std::min(lam, gn)));
-  }
-  result.residual = residual;
+  s.set_residuals(f, F, delta, &result);
 
   // contact patch
   if (result.status == SolveStatus::kConverged) {
