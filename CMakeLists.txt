@@ -27,7 +27,16 @@ target_compile_options(softgrasp_warnings INTERFACE
   $<$<BOOL:${SOFTGRASP_WERROR}>:-Werror>)
 
 add_subdirectory(src/softgrasp)
+# File formats with third-party parsers (assimp, urdfdom, tinyxml2, Coin3D, JSON scenes) live in
+# softgrasp_io on top of the core, so the core's headers and link line stay small.
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/softgrasp_io/CMakeLists.txt)
+  add_subdirectory(src/softgrasp_io)
+endif()
 add_subdirectory(apps/softgrasp)
+option(SOFTGRASP_BUILD_PYTHON "Build the Python module (pybind11, /usr/bin/python3)" ON)
+if(SOFTGRASP_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
 
 if(SOFTGRASP_BUILD_TESTS)
   enable_testing()

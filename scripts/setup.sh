@@ -15,6 +15,13 @@ packages=(
   python3                        # bench/ report script (standard library only)
   libsuitesparse-dev             # CHOLMOD sparse Cholesky for the FEM (supernodal module: GPL)
   libopenblas-dev                # fast BLAS/LAPACK under CHOLMOD's supernodal factorization
+  libassimp-dev                  # object meshes: OBJ, STL, PLY, OFF (softgrasp_io)
+  liburdfdom-dev                 # URDF hand importer (softgrasp_io)
+  libtinyxml2-dev                # GraspIt! robot/world XML importer (softgrasp_io)
+  libcoin-dev                    # Open Inventor / VRML geometry of GraspIt! models (softgrasp_io)
+  gmsh                           # tet meshing of user fingertip surfaces (run as a program)
+  pybind11-dev python3-numpy     # the Python module (built for /usr/bin/python3)
+  python3-pytest                 # Python module tests
 )
 
 missing=()

@@ -4,7 +4,7 @@ add_library(softgrasp_cli STATIC cli.cpp contact_command.cpp json_input.cpp opti
             svg_plot.cpp)
 target_include_directories(softgrasp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(softgrasp_cli
-  PUBLIC softgrasp
+  PUBLIC softgrasp softgrasp_io
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt softgrasp_warnings)
 target_compile_definitions(softgrasp_cli PRIVATE SOFTGRASP_VERSION="${PROJECT_VERSION}")
 

@@ -1,0 +1,18 @@
+#pragma once
+/// @file
+/// Triangle meshes from OBJ, STL (ASCII and binary), PLY and OFF files, read with assimp.
+
+#include <filesystem>
+
+#include "softgrasp/object/triangle_mesh.hpp"
+
+namespace softgrasp::io {
+
+/// Reads every triangle of the file (polygons triangulated, identical vertices joined) into one
+/// mesh, with coordinates multiplied by `scale` (1 for files in metres, 1e-3 for millimetres).
+/// @throws InvalidInput "<what> file <path>: <reason>" for a missing file, an unsupported
+/// extension, a parse error, no triangles, non-finite coordinates or scale ≤ 0.
+object::TriangleMesh read_mesh_file(const std::filesystem::path& path, double scale = 1.0,
+                                    const char* what = "mesh");
+
+}  // namespace softgrasp::io
