@@ -1,1 +1,1 @@
-target_sources(softgrasp PRIVATE paper_experiment.cpp)
+target_sources(softgrasp PRIVATE pad_contact.cpp paper_experiment.cpp)

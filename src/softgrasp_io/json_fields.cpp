@@ -1,4 +1,6 @@
-#include "json_input.hpp"
+#include "softgrasp/io/json_fields.hpp"
+
+#include <algorithm>
 
 #include <cmath>
 #include <fstream>
@@ -7,7 +9,7 @@
 
 #include "softgrasp/core/error.hpp"
 
-namespace softgrasp::cli {
+namespace softgrasp::io {
 
 void JsonPath::fail(const std::string& what) const { throw InvalidInput(str() + ": " + what); }
 
@@ -63,4 +65,4 @@ std::string read_string(const nlohmann::json& j, const JsonPath& at) {
   return j.get<std::string>();
 }
 
-}  // namespace softgrasp::cli
+}  // namespace softgrasp::io

@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// One soft pad pressed on an object's local surface (paper §IV-C): the FEM solve at the
+/// requested normal force and what the grasp analysis takes from it — pressure centre, patch
+/// boundary and e_z — mapped into the object frame.
+///
+/// Frames: P is the pad's own frame (the frame its TetMesh is given in, e.g. the finger frame of
+/// pad_fingertip.hpp), O the object frame. `pad_to_object` is X_OP at first touch: the pad's
+/// undeformed surface touches (or nearly touches) the object's surface. The solve moves the rigid
+/// surface toward the pad by δ along d = the object's outward normal at the contact (REFERENCES
+/// §1: −n); the deformed patch is then mapped back rigidly, x_O = X_OP (x_P − δ d_P), so that the
+/// patch lies on the object's (undisplaced) surface.
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "softgrasp/contact/contact.hpp"
+#include "softgrasp/core/types.hpp"
+#include "softgrasp/fem/linear_elasticity.hpp"
+#include "softgrasp/fem/neo_hookean.hpp"
+#include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
+#include "softgrasp/fem/tet_mesh.hpp"
+
+namespace softgrasp::grasp {
+
+/// Inputs of one pad contact solve (SI units).
+struct PadContactProblem {
+  fem::ElasticMaterial material{0.8e6, 0.3};  ///< the pad's material (paper: E = 0.8 MPa)
+  /// Small-strain (LinearContactSolver: planes, spheres, cylinders) or neo-Hookean
+  /// (NewtonContactSolver: planes only).
+  fem::MaterialModel model = fem::MaterialModel::kLinear;
+  Eigen::Isometry3d pad_to_object = Eigen::Isometry3d::Identity();  ///< X_OP at first touch
+  /// The object's local surface at the contact in the object frame O (plane, sphere, cylinder).
+  /// It is translated along its normal in the solve so that it touches the undeformed pad
+  /// exactly; a small initial gap or overlap from contact detection is removed that way.
+  fem::RigidSurface surface;
+  /// Where the pad touches, in O (the detected contact point): selects the surface normal d
+  /// (the surface's outward normal at its closest point to this point).
+  Vec3 contact_point = Vec3::Zero();
+  double normal_force = 1.0;          ///< f_n (N) > 0, along d
+  double friction_coefficient = 1.0;  ///< μ ≥ 0, for τ_max and e_z
+  int max_iterations = 60;            ///< active set (linear) / Newton per load step, ≥ 1
+  int load_steps = 4;                 ///< neo-Hookean force ramp, ≥ 1
+};
+
+/// The solved contact, returned by value.
+struct PadContactSolution {
+  fem::SolveStatus status = fem::SolveStatus::kMaxIterations;
+  int iterations = 0;
+  double residual = 0.0;
+  double solve_seconds = 0.0;  ///< FEM wall time (s), stiffness and factorization included
+  double approach = 0.0;       ///< δ (m) beyond first touch
+  /// s (m): the surface was moved by s along d to touch the undeformed pad (> 0: closed a gap,
+  /// < 0: removed an overlap); the surface advanced s + δ in all.
+  double touch_shift = 0.0;
+  /// The patch as the solver measured it, in the pad frame P (valid when converged).
+  fem::ContactPatch patch_in_pad;
+  // In the object frame O; valid only when status is kConverged:
+  Vec3 pressure_center = Vec3::Zero();  ///< COP on the object's surface (m)
+  Vec3 normal = Vec3::UnitZ();          ///< unit contact normal into the object (n, REFERENCES §1)
+  PointMatrix boundary;                 ///< convex patch boundary (#B by 3, m)
+  PointMatrix contact_points;           ///< every contact node's position (#C by 3, m)
+  double e_z = 0.0;                     ///< τ_max / (μ f_n) (m), eq. 3
+  double max_torque = 0.0;              ///< τ_max (N·m)
+  double contact_radius = 0.0;          ///< √(area/π) (m)
+  double friction_coefficient = 0.0;    ///< μ of the problem
+
+  bool converged() const { return status == fem::SolveStatus::kConverged; }
+  /// The finite-area contact of §IV-C (SFC at the COP with e_z + unit normal forces at the
+  /// boundary vertices). @throws InvalidInput when not converged or the patch is degenerate.
+  Contact finite_area_contact() const;
+  /// A soft-finger contact at the COP with the FEM's e_z. @throws InvalidInput when not converged.
+  Contact soft_finger_contact() const;
+};
+
+/// Solves the pad contact. Non-convergence is a status (never an exception).
+/// @throws InvalidInput on invalid inputs (force, μ, surface, iterations; a curved surface with
+/// the neo-Hookean model).
+PadContactSolution solve_pad_contact(const fem::TetMesh& pad_mesh,
+                                     const PadContactProblem& problem);
+
+}  // namespace softgrasp::grasp
