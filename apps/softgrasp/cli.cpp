@@ -9,6 +9,7 @@
 #include <fmt/ostream.h>
 
 #include "contact_command.hpp"
+#include "grasp_command.hpp"
 #include "quality_command.hpp"
 #include "reproduce_command.hpp"
 #include "softgrasp/core/error.hpp"
@@ -81,6 +82,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   ContactArgs contact;
   CLI::App* contact_cmd = add_contact_subcommand(app, contact);
 
+  GraspArgs grasp;
+  CLI::App* grasp_cmd = add_grasp_subcommand(app, grasp);
+
   ReproduceArgs reproduce;
   CLI::App* reproduce_cmd = add_reproduce_subcommand(app, reproduce);
 
@@ -102,6 +106,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       return run_quality(quality, out);
     }
     if (*contact_cmd) return run_contact(contact, out, err);
+    if (*grasp_cmd) return run_grasp(grasp, out, err);
     if (*reproduce_cmd) return run_reproduce(reproduce, out, err);
   } catch (const InvalidInput& e) {
     fmt::print(err, "softgrasp: {}\n", e.what());

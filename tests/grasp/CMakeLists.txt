@@ -1,1 +1,2 @@
-softgrasp_add_test(test_grasp pad_contact_test.cpp paper_experiment_test.cpp)
+softgrasp_add_test(test_grasp contact_detection_test.cpp pad_contact_test.cpp
+                   paper_experiment_test.cpp)

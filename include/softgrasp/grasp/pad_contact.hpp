@@ -11,6 +11,7 @@
 /// §1: −n); the deformed patch is then mapped back rigidly, x_O = X_OP (x_P − δ d_P), so that the
 /// patch lies on the object's (undisplaced) surface.
 
+#include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -66,6 +67,12 @@ struct PadContactSolution {
   double max_torque = 0.0;              ///< τ_max (N·m)
   double contact_radius = 0.0;          ///< √(area/π) (m)
   double friction_coefficient = 0.0;    ///< μ of the problem
+  // The pad-frame data the object-frame fields are mapped from:
+  fem::RigidSurface surface_in_pad;       ///< the rigid surface at first touch, in P
+  Vec3 approach_direction_in_pad = Vec3::UnitZ();  ///< d in P (toward the pad)
+  PointMatrix contact_points_in_pad;      ///< deformed contact node positions in P (m)
+  /// True when taken from an equivalent solve by reuse_pad_contact (solve_seconds 0).
+  bool reused = false;
 
   bool converged() const { return status == fem::SolveStatus::kConverged; }
   /// The finite-area contact of §IV-C (SFC at the COP with e_z + unit normal forces at the
@@ -80,5 +87,15 @@ struct PadContactSolution {
 /// the neo-Hookean model).
 PadContactSolution solve_pad_contact(const fem::TetMesh& pad_mesh,
                                      const PadContactProblem& problem);
+
+/// The solution of an equivalent problem reused: when `problem` poses, in the pad frame and on
+/// the same mesh, the same contact as `solved_problem` (same force, μ, material, model, limits
+/// and touching surface to 1e-9 of the pad's size) — e.g. the mirror-image finger of a symmetric
+/// pinch — `solved` is mapped into `problem`'s object frame; otherwise nullopt.
+/// @throws InvalidInput on an invalid `problem`.
+std::optional<PadContactSolution> reuse_pad_contact(const fem::TetMesh& pad_mesh,
+                                                    const PadContactSolution& solved,
+                                                    const PadContactProblem& solved_problem,
+                                                    const PadContactProblem& problem);
 
 }  // namespace softgrasp::grasp

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -86,30 +87,83 @@ Contact PadContactSolution::soft_finger_contact() const {
   return Contact::soft_finger(pressure_center, normal, friction_coefficient, e_z);
 }
 
+namespace {
+
+// The surface in the pad frame moved along its outward normal d at the contact until it touches
+// the undeformed pad (a few passes: exact for a plane in one), and the shift s.
+struct Touching {
+  fem::RigidSurface surface;
+  Vec3 direction = Vec3::UnitZ();
+  double shift = 0.0;
+};
+
+Touching touching_surface(const fem::TetMesh& pad_mesh, const PadContactProblem& problem) {
+  const Eigen::Isometry3d X_PO = problem.pad_to_object.inverse();
+  Touching t;
+  t.surface = to_pad_frame(problem.surface, X_PO);
+  const Vec3 contact_in_pad = X_PO * problem.contact_point;
+  t.direction =
+      fem::closest_surface_point(t.surface, contact_in_pad, X_PO.linear() * Vec3::UnitZ())
+          .normal.normalized();
+  for (int pass = 0; pass < 4; ++pass) {
+    const auto [phi, node] = closest_node(pad_mesh, t.surface, t.direction);
+    if (node < 0) throw InvalidInput("pad contact: the pad mesh has no free boundary node");
+    t.surface.point += phi * t.direction;
+    t.shift += phi;
+    if (std::abs(phi) <= 1e-12 * (1.0 + std::abs(t.shift))) break;
+  }
+  return t;
+}
+
+// Fills the object-frame fields of a converged solution from its pad-frame ones:
+// x_O = X_OP (x_P − (s + δ) d).
+void map_to_object(PadContactSolution& s, const PadContactProblem& problem) {
+  const Eigen::Isometry3d X_OP = problem.pad_to_object;
+  const Eigen::Isometry3d X_PO = X_OP.inverse();
+  const Vec3 back = (s.touch_shift + s.approach) * s.approach_direction_in_pad;
+  auto to_object = [&](const Vec3& x_pad) -> Vec3 { return X_OP * (x_pad - back); };
+  s.pressure_center = to_object(s.patch_in_pad.pressure_center);
+  s.normal = -(X_OP.linear() * fem::closest_surface_point(to_pad_frame(problem.surface, X_PO),
+                                                          X_PO * s.pressure_center,
+                                                          s.approach_direction_in_pad)
+                                   .normal)
+                  .normalized();
+  s.boundary.resize(s.patch_in_pad.hull_world.rows(), 3);
+  for (Eigen::Index i = 0; i < s.patch_in_pad.hull_world.rows(); ++i) {
+    s.boundary.row(i) = to_object(s.patch_in_pad.hull_world.row(i).transpose()).transpose();
+  }
+  s.contact_points.resize(s.contact_points_in_pad.rows(), 3);
+  for (Eigen::Index i = 0; i < s.contact_points_in_pad.rows(); ++i) {
+    s.contact_points.row(i) = to_object(s.contact_points_in_pad.row(i).transpose()).transpose();
+  }
+}
+
+bool close(const Vec3& a, const Vec3& b, double tol) { return (a - b).norm() <= tol; }
+
+}  // namespace
+
 PadContactSolution solve_pad_contact(const fem::TetMesh& pad_mesh,
                                      const PadContactProblem& problem) {
   validate(problem);
   const auto start = Clock::now();
-  const Eigen::Isometry3d X_OP = problem.pad_to_object;
-  const Eigen::Isometry3d X_PO = X_OP.inverse();
-
-  // the surface in the pad frame, its outward normal d at the contact, and the shift s along d
-  // that makes it touch the undeformed pad (a few passes: exact for a plane in one)
-  fem::RigidSurface surface = to_pad_frame(problem.surface, X_PO);
-  const Vec3 contact_in_pad = X_PO * problem.contact_point;
-  const Vec3 d = fem::closest_surface_point(surface, contact_in_pad, X_PO.linear() * Vec3::UnitZ())
-                     .normal.normalized();
-  double shift = 0.0;
-  for (int pass = 0; pass < 4; ++pass) {
-    const auto [phi, node] = closest_node(pad_mesh, surface, d);
-    if (node < 0) throw InvalidInput("pad contact: the pad mesh has no free boundary node");
-    surface.point += phi * d;
-    shift += phi;
-    if (std::abs(phi) <= 1e-12 * (1.0 + std::abs(shift))) break;
-  }
+  const Touching t = touching_surface(pad_mesh, problem);
+  const fem::RigidSurface& surface = t.surface;
+  const Vec3& d = t.direction;
 
   fem::PlaneContactResult r;
-  if (problem.model == fem::MaterialModel::kLinear) {
+  if (problem.model == fem::MaterialModel::kLinear &&
+      surface.shape == fem::RigidSurfaceShape::kPlane) {
+    // the plane solve: one condensed active-set problem, no gap re-linearisation
+    fem::LinearContactSolver solver(pad_mesh, problem.material);
+    fem::PlaneContactOptions o;
+    o.normal_force = problem.normal_force;
+    o.friction_coefficient = problem.friction_coefficient;
+    o.max_iterations = problem.max_iterations;
+    fem::RigidPlane plane;
+    plane.point = surface.point;
+    plane.normal = d;
+    r = solver.solve(plane, o);
+  } else if (problem.model == fem::MaterialModel::kLinear) {
     fem::LinearContactSolver solver(pad_mesh, problem.material);
     fem::SurfaceContactOptions o;
     o.normal_force = problem.normal_force;
@@ -136,33 +190,67 @@ PadContactSolution solve_pad_contact(const fem::TetMesh& pad_mesh,
   s.iterations = r.iterations;
   s.residual = r.residual;
   s.approach = r.approach;
-  s.touch_shift = shift;
+  s.touch_shift = t.shift;
   s.friction_coefficient = problem.friction_coefficient;
+  s.surface_in_pad = surface;
+  s.approach_direction_in_pad = d;
   s.solve_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (r.status != fem::SolveStatus::kConverged) return s;
 
   s.patch_in_pad = r.patch;
-  const Vec3 back = (shift + r.approach) * d;  // undo the touch shift and the approach
-  auto to_object = [&](const Vec3& x_pad) -> Vec3 { return X_OP * (x_pad - back); };
-  s.pressure_center = to_object(r.patch.pressure_center);
-  s.normal = -(X_OP.linear() *
-               fem::closest_surface_point(to_pad_frame(problem.surface, X_PO),
-                                          X_PO * s.pressure_center, d)
-                   .normal)
-                  .normalized();
-  s.boundary.resize(r.patch.hull_world.rows(), 3);
-  for (Eigen::Index i = 0; i < r.patch.hull_world.rows(); ++i) {
-    s.boundary.row(i) = to_object(r.patch.hull_world.row(i).transpose()).transpose();
-  }
-  s.contact_points.resize(static_cast<Eigen::Index>(r.patch.nodes.size()), 3);
+  s.contact_points_in_pad.resize(static_cast<Eigen::Index>(r.patch.nodes.size()), 3);
   for (std::size_t k = 0; k < r.patch.nodes.size(); ++k) {
     const int i = r.patch.nodes[k];
-    const Vec3 x = (pad_mesh.nodes().row(i) + r.displacement.row(i)).transpose();
-    s.contact_points.row(static_cast<Eigen::Index>(k)) = to_object(x).transpose();
+    s.contact_points_in_pad.row(static_cast<Eigen::Index>(k)) =
+        pad_mesh.nodes().row(i) + r.displacement.row(i);
   }
   s.e_z = r.patch.e_z;
   s.max_torque = r.patch.max_torque;
   s.contact_radius = r.patch.contact_radius;
+  map_to_object(s, problem);
+  return s;
+}
+
+std::optional<PadContactSolution> reuse_pad_contact(const fem::TetMesh& pad_mesh,
+                                                    const PadContactSolution& solved,
+                                                    const PadContactProblem& solved_problem,
+                                                    const PadContactProblem& problem) {
+  validate(problem);
+  if (problem.normal_force != solved_problem.normal_force ||
+      problem.friction_coefficient != solved_problem.friction_coefficient ||
+      problem.model != solved_problem.model ||
+      problem.material.youngs_modulus != solved_problem.material.youngs_modulus ||
+      problem.material.poissons_ratio != solved_problem.material.poissons_ratio ||
+      problem.max_iterations != solved_problem.max_iterations ||
+      problem.load_steps != solved_problem.load_steps ||
+      problem.surface.shape != solved_problem.surface.shape ||
+      problem.surface.radius != solved_problem.surface.radius) {
+    return std::nullopt;
+  }
+  // the same touching surface in the pad frame, to 1e-9 of the pad's size (round-off of two
+  // mirror-image poses is ~1e-16 relative)
+  const auto b = pad_mesh.nodes().colwise().maxCoeff() - pad_mesh.nodes().colwise().minCoeff();
+  const double tol = 1e-9 * b.norm();
+  const Touching t = touching_surface(pad_mesh, problem);
+  const fem::RigidSurface& a = solved.surface_in_pad;
+  if (!close(t.direction, solved.approach_direction_in_pad, 1e-9)) return std::nullopt;
+  if (t.surface.shape == fem::RigidSurfaceShape::kPlane) {
+    // planes with one normal: equal when their offsets along it agree
+    if (std::abs(t.direction.dot(t.surface.point - a.point)) > tol) return std::nullopt;
+  } else {
+    if (!close(t.surface.point, a.point, tol)) return std::nullopt;
+    if (t.surface.shape == fem::RigidSurfaceShape::kCylinder &&
+        t.surface.direction.normalized().cross(a.direction.normalized()).norm() > 1e-9) {
+      return std::nullopt;
+    }
+  }
+  PadContactSolution s = solved;
+  s.touch_shift = t.shift;
+  s.surface_in_pad = t.surface;
+  s.friction_coefficient = problem.friction_coefficient;
+  s.solve_seconds = 0.0;
+  s.reused = true;
+  if (s.converged()) map_to_object(s, problem);
   return s;
 }
 

@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// `softgrasp grasp SCENE [--json]`: one grasp end to end — contacts, the FEM patch and e_z of each
+/// soft contact, and the grasp quality of every requested contact model (docs/cli.md,
+/// docs/scene.md).
+
+#include <iosfwd>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "softgrasp/grasp/grasp_analysis.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace softgrasp::cli {
+
+struct GraspArgs {
+  std::string scene;
+  bool json = false;
+  bool quiet = false;
+};
+
+/// Registers the `grasp` subcommand on `app`.
+CLI::App* add_grasp_subcommand(CLI::App& app, GraspArgs& args);
+
+/// The --json report of an analysis (keys in docs/cli.md).
+nlohmann::json grasp_analysis_to_json(const grasp::Scene& scene, const grasp::GraspAnalysis& a);
+
+/// Reads the scene, runs the pipeline and prints the report. Returns 0, or 3 (after one line on
+/// `err`) when a FEM solve did not converge (the report is still printed, with the status).
+/// @throws InvalidInput (exit 2) for a bad scene.
+int run_grasp(const GraspArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace softgrasp::cli

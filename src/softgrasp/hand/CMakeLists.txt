@@ -1,0 +1,5 @@
+target_sources(softgrasp PRIVATE
+  dlr_hand.cpp
+  hand.cpp
+  joint.cpp
+  soft_pad.cpp)

@@ -1,0 +1,1 @@
+target_sources(softgrasp_io PRIVATE scene_file.cpp)
