@@ -2,3 +2,22 @@
 add_executable(bench_wrench_space wrench_space_bench.cpp)
 target_include_directories(bench_wrench_space PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_wrench_space PRIVATE softgrasp benchmark::benchmark softgrasp_warnings)
+# The C++ baseline of bench/python_bench.py (Python binding overhead).
+add_executable(bench_python_overhead python_overhead_bench.cpp)
+target_link_libraries(bench_python_overhead PRIVATE softgrasp benchmark::benchmark softgrasp_warnings)
+
+# FEM contact solves as ratios to one sparse factorization of the same K_ff (fem_bench.cpp); it
+# uses the library's private factorization header, so it needs the same CHOLMOD settings.
+add_executable(bench_fem fem_bench.cpp)
+target_include_directories(bench_fem PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_fem PRIVATE softgrasp benchmark::benchmark softgrasp_warnings)
+if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY AND SOFTGRASP_SUITESPARSECONFIG_LIBRARY)
+  target_compile_definitions(bench_fem PRIVATE SOFTGRASP_HAVE_CHOLMOD=1)
+  target_include_directories(bench_fem SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(bench_fem PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
+                        ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
+endif()
+
+# One sphere solve with the locking-free ANP element against linear tets (ν = 0.499).
+add_executable(bench_fem_element fem_element_bench.cpp)
+target_link_libraries(bench_fem_element PRIVATE softgrasp benchmark::benchmark softgrasp_warnings)

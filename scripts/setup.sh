@@ -22,6 +22,7 @@ packages=(
   gmsh                           # tet meshing of user fingertip surfaces (run as a program)
   pybind11-dev python3-numpy     # the Python module (built for /usr/bin/python3)
   python3-pytest                 # Python module tests
+  python3-matplotlib             # Python example: e_z against f_n plot (run by the tests)
 )
 
 missing=()

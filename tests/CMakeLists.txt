@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# The shared test data (GraspIt! models) beside the repository; tests that need it skip without it.
+set(SOFTGRASP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "folder holding graspit-models/ for the importer tests")
+
 # softgrasp_add_test(NAME SOURCES...): one GoogleTest executable per module, discovered by CTest.
 function(softgrasp_add_test name)
   add_executable(${name} ${ARGN})
@@ -7,7 +11,7 @@ function(softgrasp_add_test name)
   target_link_libraries(${name} PRIVATE softgrasp GTest::gtest GTest::gtest_main softgrasp_warnings)
   target_compile_definitions(${name} PRIVATE
     SOFTGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SOFTGRASP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    SOFTGRASP_SHARED_DIR="${SOFTGRASP_SHARED_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "SOFTGRASP_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endfunction()

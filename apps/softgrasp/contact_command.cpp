@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -20,14 +21,18 @@
 
 #include "cli.hpp"
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/fem/element_kind.hpp"
 #include "softgrasp/fem/force_sweep.hpp"
+#include "softgrasp/fem/gmsh_mesher.hpp"
 #include "softgrasp/fem/hertz.hpp"
 #include "softgrasp/fem/mesh_readers.hpp"
 #include "softgrasp/fem/newton_contact.hpp"
 #include "softgrasp/fem/pad_fingertip.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
 #include "softgrasp/fem/sphere_fingertip.hpp"
 #include "softgrasp/fem/vtu_writer.hpp"
+#include "softgrasp/io/mesh_file.hpp"
 #include "staged_files.hpp"
 #include "svg_plot.hpp"
 
@@ -75,6 +80,70 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// The rigid body of --surface (placed when the finger is known: tangent to the finger's plane).
+struct RigidBodyRequest {
+  fem::RigidSurfaceShape shape = fem::RigidSurfaceShape::kPlane;
+  double radius = 0.0;       // sphere / cylinder (m)
+  std::optional<Vec3> axis;  // cylinder: given axis (unit)
+  std::string text = "plane";
+};
+
+RigidBodyRequest parse_rigid_body(const std::string& text) {
+  RigidBodyRequest b;
+  if (text.empty() || text == "plane") return b;
+  b.text = text;
+  const auto bad = [&] {
+    reject("--surface", fmt::format("must be plane, sphere:R or cylinder:R[:ax,ay,az] (R in m, > "
+                                    "0), got \"{}\"",
+                                    text));
+  };
+  const auto first = text.find(':');
+  if (first == std::string::npos) bad();
+  const std::string kind = text.substr(0, first);
+  const auto second = text.find(':', first + 1);
+  const std::string radius = text.substr(first + 1, second == std::string::npos
+                                                        ? std::string::npos
+                                                        : second - first - 1);
+  if (kind == "sphere" && second == std::string::npos) {
+    b.shape = fem::RigidSurfaceShape::kSphere;
+  } else if (kind == "cylinder") {
+    b.shape = fem::RigidSurfaceShape::kCylinder;
+    if (second != std::string::npos) b.axis = parse_vector("--surface", text.substr(second + 1));
+  } else {
+    bad();
+  }
+  try {
+    b.radius = parse_positive("--surface", radius, " (m)");
+  } catch (const InvalidInput&) {
+    bad();
+  }
+  return b;
+}
+
+// The rigid body touching the finger where `plane` does: a ball or cylinder tangent to the plane
+// at plane.point, on its object side (−m). The cylinder's default axis is e_x (e_y when |m_x| ≥
+// 0.9) projected onto the plane.
+fem::RigidSurface place_rigid_body(const RigidBodyRequest& b, const fem::RigidPlane& plane) {
+  const Vec3 m = plane.normal.normalized();
+  switch (b.shape) {
+    case fem::RigidSurfaceShape::kPlane:
+      return fem::RigidSurface::plane(plane);
+    case fem::RigidSurfaceShape::kSphere:
+      return fem::RigidSurface::sphere(plane.point - b.radius * m, b.radius);
+    case fem::RigidSurfaceShape::kCylinder: {
+      Vec3 axis = b.axis.value_or(std::abs(m.x()) >= 0.9 ? Vec3::UnitY() : Vec3::UnitX());
+      axis -= axis.dot(m) * m;
+      if (!(axis.norm() > 1e-6)) {
+        reject("--surface", fmt::format("the cylinder axis must not be along the contact normal "
+                                        "({}, {}, {}), got \"{}\"",
+                                        m.x(), m.y(), m.z(), b.text));
+      }
+      return fem::RigidSurface::cylinder(plane.point - b.radius * m, axis.normalized(), b.radius);
+    }
+  }
+  throw std::logic_error("place_rigid_body: unknown shape");
+}
+
 // The validated request.
 struct ContactRequest {
   FingerKind finger = FingerKind::kSphere;
@@ -82,9 +151,14 @@ struct ContactRequest {
   double radius = kDefaultRadius;
   fem::PadLocation location = fem::PadLocation::kFlat;
   std::string mesh_file;
+  bool surface_file = false;  // .stl/.obj/.ply meshed by gmsh (with core_file fixed)
+  std::string core_file;
+  RigidBodyRequest body;  // --surface
   Vec3 plane_normal = Vec3::UnitZ();
   fem::ElasticMaterial material{kDefaultYoungs, kDefaultPoisson};
   fem::MaterialModel model = fem::MaterialModel::kLinear;
+  fem::ElementKind element = fem::ElementKind::kAuto;  // --element as given
+  fem::ElementKind element_used = fem::ElementKind::kLinearTet;  // resolved
   fem::ContactMethod method = fem::ContactMethod::kActiveSet;
   double mu = kDefaultMu;
   std::vector<double> forces{kDefaultForce};
@@ -96,9 +170,10 @@ struct ContactRequest {
   std::string vtu, plot, csv;
   bool json = false;
 
-  // the condensed linear solver handles linear material with the exact active set
+  // the condensed linear solver handles linear material on linear tets with the exact active set
   bool uses_newton() const {
-    return model == fem::MaterialModel::kNeoHookean || method == fem::ContactMethod::kSmoothed;
+    return model == fem::MaterialModel::kNeoHookean || method == fem::ContactMethod::kSmoothed ||
+           element_used == fem::ElementKind::kAveragedNodalPressure;
   }
 };
 
@@ -112,10 +187,29 @@ ContactRequest parse_request(const ContactArgs& a) {
   } else if (ends_with(a.finger, ".msh")) {
     r.finger = FingerKind::kFile;
     r.mesh_file = a.finger;
+  } else if (ends_with(a.finger, ".stl") || ends_with(a.finger, ".obj") ||
+             ends_with(a.finger, ".ply")) {
+    r.finger = FingerKind::kFile;
+    r.mesh_file = a.finger;
+    r.surface_file = true;
   } else {
-    reject("--finger", fmt::format("must be sphere, pad or a Gmsh mesh FILE.msh, got \"{}\"",
+    reject("--finger", fmt::format("must be sphere, pad, a Gmsh mesh FILE.msh or a closed surface "
+                                   "FILE.stl|.obj|.ply, got \"{}\"",
                                    a.finger));
   }
+  if (!a.core.empty()) {
+    if (!r.surface_file) {
+      reject("--core", fmt::format("only used with a surface --finger FILE.stl|.obj|.ply, got "
+                                   "--finger {}",
+                                   a.finger));
+    }
+    r.core_file = a.core;
+  } else if (r.surface_file) {
+    reject("--core", fmt::format("required with a surface --finger {} (the inner surface whose "
+                                 "nodes are fixed)",
+                                 a.finger));
+  }
+  r.body = parse_rigid_body(a.surface);
   r.finger_name = r.finger == FingerKind::kFile ? "file" : a.finger;
   if (!a.radius.empty()) {
     if (r.finger != FingerKind::kSphere) {
@@ -158,6 +252,7 @@ ContactRequest parse_request(const ContactArgs& a) {
       reject("--material", fmt::format("must be linear or neo-hookean, got \"{}\"", a.material));
     }
   }
+  if (!a.element.empty()) r.element = fem::parse_element_kind(a.element, "--element");
   if (!a.contact_method.empty()) {
     if (a.contact_method == "active-set") {
       r.method = fem::ContactMethod::kActiveSet;
@@ -176,7 +271,7 @@ ContactRequest parse_request(const ContactArgs& a) {
   if (!a.force.empty()) r.forces = {parse_positive("--force", a.force, " (N)")};
   if (!a.forces.empty()) r.forces = parse_force_range("--forces", a.forces, kMaxForces);
   if (!a.resolution.empty()) {
-    if (r.finger == FingerKind::kFile) {
+    if (r.finger == FingerKind::kFile && !r.surface_file) {
       reject("--resolution", fmt::format("not used with a mesh file (its elements are given), "
                                          "got {}",
                                          a.resolution));
@@ -198,6 +293,17 @@ ContactRequest parse_request(const ContactArgs& a) {
       reject("--smoothing", fmt::format("must be in (0, 0.1], got {}", a.smoothing));
     }
   }
+  // auto: the locking-free ANP element above ν = 0.45, except against curved bodies (the
+  // curved-surface solver is linear tets only: it warns instead)
+  r.element_used = fem::resolve_element_kind(r.element, r.material.poissons_ratio);
+  if (r.body.shape != fem::RigidSurfaceShape::kPlane) {
+    if (r.element == fem::ElementKind::kAveragedNodalPressure) {
+      reject("--element", fmt::format("anp needs the Newton solver, which takes planes only, got "
+                                      "--surface \"{}\"; use --element linear-tet",
+                                      a.surface));
+    }
+    r.element_used = fem::ElementKind::kLinearTet;
+  }
   if (!r.uses_newton() && !a.load_steps.empty()) {
     reject("--load-steps", fmt::format("only used by the Newton solver (--material neo-hookean "
                                        "or --contact-method smoothed), got {}",
@@ -206,6 +312,12 @@ ContactRequest parse_request(const ContactArgs& a) {
   if (r.method != fem::ContactMethod::kSmoothed && !a.smoothing.empty()) {
     reject("--smoothing",
            fmt::format("only used with --contact-method smoothed, got {}", a.smoothing));
+  }
+  if (r.body.shape != fem::RigidSurfaceShape::kPlane && r.uses_newton()) {
+    reject("--surface", fmt::format("{} needs the linear active-set solver: the Newton solver "
+                                    "(--material neo-hookean, --contact-method smoothed) takes "
+                                    "planes only, got \"{}\"",
+                                    r.body.text, a.surface));
   }
   // exports
   if (!a.mujoco_force.empty()) {
@@ -258,6 +370,39 @@ double elements_across(double a, double h) {
   return std::max(1.0, n);
 }
 
+// A closed surface file as the mesher's input (coordinates in metres, as in .msh files).
+fem::SurfaceTriangles read_surface(const std::string& path, const char* what) {
+  const object::TriangleMesh m = io::read_mesh_file(path, 1.0, what);
+  return {m.vertices(), m.faces()};
+}
+
+// --finger FILE.stl|.obj|.ply with --core FILE meshed by gmsh: the input triangles are kept
+// unless --resolution H asks for surfaces re-triangulated at H; the interior element size is H,
+// else a twentieth of the outer surface's bounding-box diagonal.
+fem::TetMesh mesh_surface_files(const ContactRequest& r) {
+  fem::GmshMeshOptions o;
+  const auto read = [](const std::string& path, const char* option) {
+    try {
+      return read_surface(path, "surface");
+    } catch (const InvalidInput& e) {
+      reject(option, e.what());
+    }
+  };
+  const fem::SurfaceTriangles outer = read(r.mesh_file, "--finger");
+  const fem::SurfaceTriangles core = read(r.core_file, "--core");
+  const Eigen::RowVector3d extent =
+      outer.vertices.colwise().maxCoeff() - outer.vertices.colwise().minCoeff();
+  o.element_size = r.resolution.value_or(extent.norm() / 20.0);
+  o.remesh_surface = r.resolution.has_value();
+  o.outer_name = r.mesh_file;
+  o.core_name = r.core_file;
+  try {
+    return fem::mesh_with_gmsh(outer, core, o);
+  } catch (const InvalidInput& e) {
+    reject("--finger", e.what());
+  }
+}
+
 FingerModel make_finger(const ContactRequest& r) {
   const double f_max = *std::max_element(r.forces.begin(), r.forces.end());
   switch (r.finger) {
@@ -296,6 +441,7 @@ FingerModel make_finger(const ContactRequest& r) {
     }
     case FingerKind::kFile: {
       fem::TaggedTetMesh tagged = [&] {
+        if (r.surface_file) return fem::TaggedTetMesh{mesh_surface_files(r), {}, {}};
         try {
           return fem::read_gmsh(r.mesh_file);
         } catch (const InvalidInput& e) {
@@ -342,11 +488,23 @@ class ContactSolver {
     o.normal_force = force;
     o.friction_coefficient = request_.mu;
     o.material_model = request_.model;
+    o.element = request_.element_used;
     o.method = request_.method;
     o.smoothing = request_.smoothing;
     o.load_steps = request_.load_steps;
     if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
     return newton_->solve(plane, o);
+  }
+
+  // A curved rigid body (linear solver only; parse_request rejects the Newton combinations),
+  // moved toward the finger along `direction`.
+  PlaneContactResult solve(const fem::RigidSurface& body, const Vec3& direction, double force) {
+    fem::SurfaceContactOptions o;
+    o.normal_force = force;
+    o.friction_coefficient = request_.mu;
+    o.approach_direction = direction;
+    if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
+    return linear_->solve(body, o);
   }
 
   const fem::TetMesh& mesh() const { return linear_ ? linear_->mesh() : newton_->mesh(); }
@@ -404,11 +562,34 @@ nlohmann::json sample_json(const Sample& s, const ContactRequest& r, const Finge
   j["iterations"] = s.result.iterations;
   j["residual"] = s.result.residual;
   j["linear_solves"] = s.result.linear_solves;
+  j["element"] = fem::to_string(s.result.element);
+  // the condensed linear solver (linear tets only) leaves `warning` empty: derive it here
+  if (const std::string w = fem::locking_warning(s.result.element, r.material.poissons_ratio);
+      !w.empty()) {
+    j["warning"] = w;
+  }
   j["seconds"] = s.seconds;
-  if (finger.hertz_radius) {
+  if (finger.hertz_radius && r.body.shape == fem::RigidSurfaceShape::kCylinder) {
+    // two-body elliptical Hertz: R along the cylinder's axis = the finger's, across = 1/(1/R1 +
+    // 1/Rc); a reference only for a finger with one radius (the sphere)
+    const double across = 1.0 / (1.0 / *finger.hertz_radius + 1.0 / r.body.radius);
+    const fem::HertzEllipticalContact h =
+        fem::hertz_elliptical(*finger.hertz_radius, across, r.material.youngs_modulus,
+                              r.material.poissons_ratio, s.force);
+    j["hertz"] = {{"radius_along_axis", *finger.hertz_radius},
+                  {"radius_across_axis", across},
+                  {"semi_axes", {h.semi_axis_1, h.semi_axis_2}},
+                  {"contact_radius", std::sqrt(h.semi_axis_1 * h.semi_axis_2)},
+                  {"approach", h.approach},
+                  {"peak_pressure", h.peak_pressure}};
+  } else if (finger.hertz_radius) {
+    // two bodies: 1/R = 1/R1 + 1/R2 (REFERENCES §3); a plane has 1/R2 = 0
+    const double radius = r.body.shape == fem::RigidSurfaceShape::kSphere
+                              ? 1.0 / (1.0 / *finger.hertz_radius + 1.0 / r.body.radius)
+                              : *finger.hertz_radius;
     const fem::HertzContact h = fem::hertz_sphere_on_plane(
-        *finger.hertz_radius, r.material.youngs_modulus, r.material.poissons_ratio, s.force);
-    j["hertz"] = {{"radius", *finger.hertz_radius},
+        radius, r.material.youngs_modulus, r.material.poissons_ratio, s.force);
+    j["hertz"] = {{"radius", radius},
                   {"contact_radius", h.contact_radius},
                   {"approach", h.approach},
                   {"peak_pressure", h.peak_pressure},
@@ -526,9 +707,9 @@ void print_table(std::ostream& out, const std::vector<Sample>& samples, const Co
                  const std::optional<double>& mujoco_tor) {
   const fem::TetMesh& mesh = solver.mesh();
   fmt::print(out, "finger    {}\n", finger.description);
-  fmt::print(out, "material  {}, E = {:g} Pa, nu = {:g}; mu = {:g}; contact {}\n",
+  fmt::print(out, "material  {}, E = {:g} Pa, nu = {:g}; mu = {:g}; contact {}; element {}\n",
              fem::to_string(r.model), r.material.youngs_modulus, r.material.poissons_ratio, r.mu,
-             fem::to_string(r.method));
+             fem::to_string(r.method), fem::to_string(r.element_used));
   fmt::print(out, "mesh      {} nodes, {} tets, {} fixed", mesh.num_nodes(), mesh.num_tets(),
              mesh.fixed_nodes().size());
   if (finger.zone_element_size) {
@@ -609,7 +790,15 @@ CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& a) {
       "Soft fingertip (FEM) pressed on a rigid plane: contact patch, pressure, max torsional "
       "friction and e_z at one force or a force sweep (paper Fig. 3)");
   add_text_option(cmd, "--finger", a.finger,
-                  "sphere | pad | FILE.msh (Gmsh mesh, physical group \"fixed\"); default sphere");
+                  "sphere | pad | FILE.msh (Gmsh mesh, physical group \"fixed\") | "
+                  "FILE.stl|.obj|.ply (closed surface, m, meshed by gmsh; needs --core); default "
+                  "sphere");
+  add_text_option(cmd, "--core", a.core,
+                  "with --finger FILE.stl|.obj|.ply: the inner closed surface (rigid core, its "
+                  "nodes fixed); the volume between is meshed by gmsh");
+  add_text_option(cmd, "--surface", a.surface,
+                  "rigid body: plane | sphere:R | cylinder:R[:ax,ay,az] (m), tangent to the "
+                  "finger's contact plane; default plane");
   add_text_option(cmd, "--radius", a.radius, "sphere radius R (m); default 0.01");
   add_text_option(cmd, "--location", a.location, "pad location: flat | intermediate | round; "
                                                  "default flat");
@@ -619,6 +808,9 @@ CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& a) {
   add_text_option(cmd, "--youngs", a.youngs, "Young's modulus E (Pa) > 0; default 0.8e6");
   add_text_option(cmd, "--poisson", a.poisson, "Poisson's ratio nu in (-1, 0.5); default 0.3");
   add_text_option(cmd, "--material", a.material, "linear | neo-hookean; default linear");
+  add_text_option(cmd, "--element", a.element,
+                  "auto | linear-tet | anp (averaged nodal pressure, locking-free); default auto: "
+                  "anp when nu > 0.45 (plane contact)");
   add_text_option(cmd, "--contact-method", a.contact_method,
                   "active-set | smoothed (paper eq. 7); default active-set");
   add_text_option(cmd, "--mu", a.mu, "friction coefficient mu >= 0; default 1");
@@ -649,10 +841,10 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
   FingerModel finger = make_finger(r);
 
   // warnings (after validation, so a rejection stays one line)
-  if (r.material.poissons_ratio > 0.45) {
-    fmt::print(err, "softgrasp: warning: --poisson {}: linear tets lock as nu -> 0.5 (contact "
-                    "radius 6-10 % low at 0.49); no locking-free element yet\n",
-               r.material.poissons_ratio);
+  if (const std::string w = fem::locking_warning(r.element_used, r.material.poissons_ratio);
+      !w.empty()) {
+    fmt::print(err, "softgrasp: warning: --poisson {}: {}{}\n", r.material.poissons_ratio, w,
+               r.body.shape != fem::RigidSurfaceShape::kPlane ? " (planes only)" : "");
   }
   if (finger.expected_contact_radius && finger.hertz_radius &&
       r.model == fem::MaterialModel::kLinear &&
@@ -663,13 +855,15 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
   }
 
   const fem::RigidPlane plane = finger.plane;
+  const fem::RigidSurface body = place_rigid_body(r.body, plane);
+  const bool curved = body.shape != fem::RigidSurfaceShape::kPlane;
   ContactSolver solver(std::move(finger.mesh), r);
   std::vector<Sample> samples;
   const std::size_t count = r.forces.size();
   for (std::size_t i = 0; i < count; ++i) {
     const double f = r.forces[i];
     const Clock::time_point t0 = Clock::now();
-    Sample s{f, solver.solve(plane, f), 0.0};
+    Sample s{f, curved ? solver.solve(body, plane.normal, f) : solver.solve(plane, f), 0.0};
     s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     if (s.result.status != SolveStatus::kConverged) {
       fmt::print(err,
@@ -706,9 +900,12 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
     inputs["location"] = r.finger == FingerKind::kPad ? nlohmann::json(fem::to_string(r.location))
                                                       : nullptr;
     inputs["mesh_file"] = r.finger == FingerKind::kFile ? nlohmann::json(r.mesh_file) : nullptr;
+    inputs["core_file"] = r.surface_file ? nlohmann::json(r.core_file) : nullptr;
+    inputs["surface"] = r.body.text;
     inputs["youngs_modulus"] = r.material.youngs_modulus;
     inputs["poissons_ratio"] = r.material.poissons_ratio;
     inputs["material"] = fem::to_string(r.model);
+    inputs["element"] = fem::to_string(r.element);
     inputs["contact_method"] = fem::to_string(r.method);
     inputs["mu"] = r.mu;
     inputs["forces"] = r.forces;
@@ -727,6 +924,10 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
                  {"expected_contact_radius", optional_json(finger.expected_contact_radius)},
                  {"contact_zone_element_size", optional_json(finger.zone_element_size)}};
     j["plane"] = {{"point", vec_json(plane.point)}, {"normal", vec_json(plane.normal.normalized())}};
+    j["rigid_body"] = {{"shape", fem::to_string(body.shape)},
+                       {"point", vec_json(body.point)},
+                       {"direction", vec_json(body.direction.normalized())},
+                       {"radius", curved ? nlohmann::json(body.radius) : nullptr}};
     if (finger.site) {
       j["pad_site"] = {{"point", vec_json(finger.site->point)},
                        {"normal", vec_json(finger.site->normal)},
@@ -756,11 +957,27 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
   if (!r.csv.empty()) files.write_text("--csv", r.csv, csv_table(samples));
   if (!r.plot.empty()) files.write_text("--plot", r.plot, torque_plot(samples, r, finger));
   if (!r.vtu.empty()) {
-    const std::string temporary = files.stage("--vtu", r.vtu);
-    try {
-      fem::write_vtu(temporary, solver.mesh(), r.material, samples.back().result);
-    } catch (const InvalidInput&) {
-      reject("--vtu", fmt::format("cannot write \"{}\"; check the permissions", r.vtu));
+    // FILE: the last solution; a sweep adds FILE's stem + _000.vtu ... per force and stem.pvd
+    std::vector<std::pair<std::string, const PlaneContactResult*>> vtus;
+    std::vector<std::pair<double, std::string>> steps;
+    const std::filesystem::path base(r.vtu);
+    vtus.emplace_back(r.vtu, &samples.back().result);
+    if (samples.size() > 1) {
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        const std::string name = fmt::format("{}_{:03d}.vtu", base.stem().string(), i);
+        vtus.emplace_back((base.parent_path() / name).string(), &samples[i].result);
+        steps.emplace_back(samples[i].force, name);
+      }
+      const std::filesystem::path pvd = std::filesystem::path(base).replace_extension(".pvd");
+      files.write_text("--vtu", pvd.string(), fem::pvd_collection(steps));
+    }
+    for (const auto& [path, result] : vtus) {
+      const std::string temporary = files.stage("--vtu", path);
+      try {
+        fem::write_vtu(temporary, solver.mesh(), r.material, *result);
+      } catch (const InvalidInput&) {
+        reject("--vtu", fmt::format("cannot write \"{}\"; check the permissions", path));
+      }
     }
   }
   files.commit();

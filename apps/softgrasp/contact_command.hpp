@@ -22,12 +22,15 @@ inline constexpr int kExitNotConverged = 3;
 /// its option and value in one line).
 struct ContactArgs {
   std::string finger = "sphere";
+  std::string core;     // --core FILE: inner surface of a .stl/.obj/.ply finger
+  std::string surface;  // --surface plane|sphere:R|cylinder:R[:ax,ay,az]
   std::string radius;
   std::string location;
   std::string plane_normal;
   std::string youngs;
   std::string poisson;
   std::string material;
+  std::string element;  // --element auto|linear-tet|anp
   std::string contact_method;
   std::string mu;
   std::string force;

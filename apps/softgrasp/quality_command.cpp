@@ -69,8 +69,11 @@ std::string linearization_name(Linearization l) {
 }  // namespace
 
 Grasp read_grasp_file(const std::string& path) {
-  const nlohmann::json doc = read_json_file(path);
-  const JsonPath root(path);
+  return parse_grasp_json(read_json_file(path), path);
+}
+
+Grasp parse_grasp_json(const nlohmann::json& doc, const std::string& file_label) {
+  const JsonPath root(file_label);
   reject_unknown_members(doc, {"object", "contacts"}, root);
   Vec3 center = Vec3::Zero();
   std::optional<double> torque_scale;

@@ -245,8 +245,19 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
       {"ellipsoid_points", o.wrench_sets.ellipsoid_points},
       {"pad", {{"length", o.pad.length}, {"half_width", o.pad.half_width},
                {"depth", o.pad.depth}, {"thickness", o.pad.thickness}}},
-      {"grasp", "contacts at the centres of faces x = +L/2 (n = -x) and x = -L/2 (n = +x), "
-                "fingers along -z, finger B = finger A turned 180 deg about z"}};
+      {"grasp", "the built-in DLR-style hand (hand/dlr_hand.hpp) pinching the cube: finger f0 "
+                "on the face x = +L/2 (n = -x), f1 on x = -L/2 (n = +x), at the face centres"}};
+  json hand = json::object();
+  for (const auto& loc : r.locations) {
+    const double deg = 180.0 / std::numbers::pi;
+    hand[fem::to_string(loc.location)] = {
+        {"dof_values_deg",
+         {{"f0_base", loc.dof_values(0) * deg}, {"f0_middle", loc.dof_values(1) * deg},
+          {"f1_base", loc.dof_values(2) * deg}, {"f1_middle", loc.dof_values(3) * deg}}},
+        {"cube_centre_in_palm", {loc.cube_pose.translation().x(), loc.cube_pose.translation().y(),
+                                 loc.cube_pose.translation().z()}}};
+  }
+  j["hand"] = hand;
   bool table_affected = false;
   json table1 = json::array();
   std::string table1_csv = "location,normal_force,epsilon_l1,volume_l1,epsilon_linf,volume_linf,status\n";
@@ -437,6 +448,17 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
       o.pad.thickness * 1e3, o.youngs_modulus * 1e-6, o.poissons_ratio,
       grasp::to_string(o.material), o.friction_coefficient, r.torque_scale * 1e3,
       o.wrench_sets.cone_edges, o.wrench_sets.ellipsoid_points);
+  md += "The built-in DLR-style hand (two planar fingers with GraspIt!'s DLR link lengths, "
+        "hand/dlr_hand.hpp) holds the cube; per location its pinch configuration:\n\n"
+        "| location | f0 base (deg) | f0 middle (deg) | cube centre above the palm (mm) |\n"
+        "|---|---|---|---|\n";
+  for (const auto& loc : r.locations) {
+    md += fmt::format("| {} | {:.2f} | {:.2f} | {:.1f} |\n", fem::to_string(loc.location),
+                      loc.dof_values(0) * 180.0 / std::numbers::pi,
+                      loc.dof_values(1) * 180.0 / std::numbers::pi,
+                      loc.cube_pose.translation().z() * 1e3);
+  }
+  md += "\n";
   md += fmt::format("## Table I (finite-area contacts, f_n = {:g} N per contact)\n\n", o.table_force);
   md += "The paper does not state its normalisation, so compare the ratios to the flat grasp.\n\n";
   md += "| location | ε L1 | ratio to flat | paper | paper ratio | ε L∞ | volume L1 | volume L∞ | FEM status |\n";

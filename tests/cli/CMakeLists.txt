@@ -12,3 +12,6 @@ set_tests_properties(cli.bad_mu PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.contact_not_converged
          COMMAND softgrasp_app contact --force 0.05 --resolution 0.0005 --max-iterations 1)
 set_tests_properties(cli.contact_not_converged PROPERTIES WILL_FAIL TRUE)
+# `softgrasp contact --surface` (curved rigid bodies) and surface-file fingers meshed by gmsh.
+softgrasp_add_test(test_cli_contact_surface contact_surface_test.cpp)
+target_link_libraries(test_cli_contact_surface PRIVATE softgrasp_cli)

@@ -369,11 +369,16 @@ INSTANTIATE_TEST_SUITE_P(
         Rejection{"radius_on_pad", {"--finger", "pad", "--radius", "0.01"},
                   "--radius: only used with --finger sphere, got --finger pad"},
         Rejection{"unknown_finger", {"--finger", "cube"},
-                  "--finger: must be sphere, pad or a Gmsh mesh FILE.msh, got \"cube\""},
+                  "--finger: must be sphere, pad, a Gmsh mesh FILE.msh or a closed surface "
+                  "FILE.stl|.obj|.ply, got \"cube\""},
         Rejection{"missing_file", {"--finger", "/nonexistent/finger.msh"},
                   "--finger: /nonexistent/finger.msh: cannot open"},
         Rejection{"unknown_material", {"--material", "rubber"},
                   "--material: must be linear or neo-hookean, got \"rubber\""},
+        Rejection{"unknown_element", {"--element", "fbar"},
+                  "--element: must be auto, linear-tet or anp (averaged nodal pressure), got \"fbar\""},
+        Rejection{"anp_on_curved_body", {"--element", "anp", "--surface", "sphere:0.01"},
+                  "--element: anp needs the Newton solver, which takes planes only"},
         Rejection{"unknown_method", {"--contact-method", "penalty"},
                   "--contact-method: must be active-set or smoothed, got \"penalty\""},
         Rejection{"zero_resolution", {"--resolution", "0"}, "--resolution: must be > 0 (m), got 0"},
@@ -427,6 +432,32 @@ TEST(CliContact, HelpListsTheOptions) {
   for (const char* option : {"--finger", "--forces", "--mujoco-force", "--plot", "--resolution"}) {
     EXPECT_NE(h.out.find(option), std::string::npos) << option;
   }
+}
+
+TEST(CliContact, ElementAutoPicksAnpAboveNu045AndLinearTetsWarn) {
+  // a coarse hemisphere (0.5 mm elements, ≈ 1.3 across a) at ν = 0.49: only the choice and its
+  // reporting are checked here (accuracy: tests/fem/locking_test.cpp)
+  const std::vector<std::string> base = {"contact", "--youngs", "1e6", "--poisson", "0.49",
+                                         "--force", "0.05", "--resolution", "0.0005", "--json"};
+  const Outcome a = run_cli(base);
+  ASSERT_EQ(a.status, 0) << a.err;
+  const nlohmann::json ja = nlohmann::json::parse(a.out);
+  EXPECT_EQ(ja["element"], "anp");
+  EXPECT_FALSE(ja.contains("warning"));
+  EXPECT_EQ(ja["inputs"]["element"], "auto");
+  EXPECT_EQ(ja["solver"]["name"], "newton");
+  EXPECT_EQ(a.err.find("warning"), std::string::npos) << a.err;
+  const Outcome t = run_cli(with(base, {"--element", "linear-tet"}));
+  ASSERT_EQ(t.status, 0) << t.err;
+  const nlohmann::json jt = nlohmann::json::parse(t.out);
+  EXPECT_EQ(jt["element"], "linear-tet");
+  EXPECT_EQ(jt["inputs"]["element"], "linear-tet");
+  EXPECT_EQ(jt["solver"]["name"], "linear condensed active set");
+  EXPECT_NE(jt.value("warning", std::string()).find("lock"), std::string::npos) << t.out;
+  EXPECT_NE(t.err.find("softgrasp: warning: --poisson 0.49: linear tets lock"), std::string::npos)
+      << t.err;
+  // the locking-free patch is larger than the locked one
+  EXPECT_GT(ja["contact_radius"].get<double>(), 1.02 * jt["contact_radius"].get<double>());
 }
 
 TEST(CliContactHelpers, PowerLawFitIsExactOnAPowerLaw) {

@@ -13,3 +13,11 @@ softgrasp_add_test(test_fem
   sphere_fingertip_test.cpp
   tet_mesh_test.cpp
   vtu_writer_test.cpp)
+# Meshing user surfaces by running gmsh (a separate program; see gmsh_mesher.hpp).
+softgrasp_add_test(test_fem_gmsh gmsh_mesher_test.cpp)
+# Patch test, mesh convergence of the linear contact solver, limit-surface fit.
+softgrasp_add_test(test_fem_verification fem_verification_test.cpp limit_surface_test.cpp
+                   pvd_collection_test.cpp)
+
+# locking-free elements (ANP), its own executable: the Hertz runs at ν → 0.5 take ~30 s
+softgrasp_add_test(test_fem_locking locking_test.cpp)

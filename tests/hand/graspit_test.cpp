@@ -20,6 +20,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const fs::path kModels = fs::path(SOFTGRASP_SHARED_DIR) / "graspit-models";
 const fs::path kDlr = kModels / "models/robots/DLR/DLR.xml";
 
+// The shared GraspIt! files live beside the repository (../shared, or SOFTGRASP_SHARED_DIR at
+// configure time); a checkout without them skips these tests, saying so.
+#define SKIP_WITHOUT_GRASPIT_MODELS()                                                   \
+  if (!fs::exists(kModels)) GTEST_SKIP() << "GraspIt! models not found at " << kModels \
+                                         << " (configure with -DSOFTGRASP_SHARED_DIR=...)"
+
 fs::path write(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / "softgrasp_graspit_test";
   fs::create_directories(dir);
@@ -30,6 +36,7 @@ fs::path write(const std::string& name, const std::string& text) {
 // DLR: 4 chains of 4 joints (Universal + Revolute + Revolute links: one geometry-free link per
 // chain), 12 DOFs; d2 drives joints 2 and 3 (ratio 1.047619), limits [0°, 100°].
 TEST(GraspitRobot, DlrHandStructure) {
+  SKIP_WITHOUT_GRASPIT_MODELS();
   const hand::Hand dlr = read_graspit_robot(kDlr);
   EXPECT_EQ(dlr.name(), "DLR");
   EXPECT_EQ(dlr.links().size(), 17u);
@@ -48,6 +55,7 @@ TEST(GraspitRobot, DlrHandStructure) {
 }
 
 TEST(GraspitRobot, HumanHandStructure) {
+  SKIP_WITHOUT_GRASPIT_MODELS();
   const hand::Hand human =
       read_graspit_robot(kModels / "models/robots/HumanHand/HumanHand20DOF.xml");
   EXPECT_EQ(human.links().size(), 21u);  // palm + 5 chains × (1 + 3)
@@ -70,6 +78,7 @@ Eigen::Isometry3d dh(double theta_deg, double d_mm, double a_mm, double alpha_de
 // Chain 0 of DLR.xml written out from the raw numbers: the distal link's geometry (link3.iv, in
 // GraspIt!'s link frame) must land where our kinematics puts it.
 TEST(GraspitRobot, DlrChainForwardKinematicsFromRawDhNumbers) {
+  SKIP_WITHOUT_GRASPIT_MODELS();
   const hand::Hand dlr = read_graspit_robot(kDlr);
   Eigen::VectorXd dofs = Eigen::VectorXd::Zero(12);
   const double d0 = 0.3, d1 = -0.2, d2 = 0.9;  // rad
@@ -102,6 +111,7 @@ TEST(GraspitRobot, DlrChainForwardKinematicsFromRawDhNumbers) {
 
 // cube.xml: a 50 mm cube of plastic; volume 1.25e-4 m³ by the divergence theorem.
 TEST(GraspitObject, Cube) {
+  SKIP_WITHOUT_GRASPIT_MODELS();
   const object::Object cube = read_graspit_object(kModels / "models/objects/cube.xml");
   EXPECT_EQ(cube.name(), "cube");
   EXPECT_EQ(cube.material(), "plastic");
@@ -120,6 +130,7 @@ TEST(GraspitObject, Cube) {
 
 // dlr_flask.xml references models/objects/flask.xml, which is not in the shared files.
 TEST(GraspitWorld, DlrFlaskReportsTheMissingFlask) {
+  SKIP_WITHOUT_GRASPIT_MODELS();
   const fs::path world = kModels / "worlds/dlr_flask.xml";
   try {
     (void)read_graspit_world(world);
@@ -142,6 +153,7 @@ TEST(GraspitWorld, DlrFlaskReportsTheMissingFlask) {
 }
 
 TEST(GraspitWorld, BodiesWithTransforms) {
+  SKIP_WITHOUT_GRASPIT_MODELS();
   const fs::path cube = kModels / "models/objects/cube.xml";
   const fs::path world = write(
       "world.xml", "<world><obstacle><filename>" + cube.string() +
@@ -168,6 +180,7 @@ TEST(GraspitWorld, BodiesWithTransforms) {
 }
 
 TEST(GraspitRobot, ErrorPaths) {
+  SKIP_WITHOUT_GRASPIT_MODELS();
   auto expect_invalid = [](const fs::path& path, const std::string& part) {
     try {
       (void)read_graspit_robot(path);

@@ -7,6 +7,7 @@
 #include <Eigen/SparseCore>
 #include <string>
 
+#include "softgrasp/fem/element_kind.hpp"
 #include "softgrasp/fem/tet_mesh.hpp"
 
 namespace softgrasp::fem {
@@ -43,6 +44,14 @@ Eigen::Matrix<double, 12, 12> tet_stiffness(const Eigen::Matrix<double, 4, 3>& x
 /// @throws InvalidInput if the material is invalid.
 Eigen::SparseMatrix<double> assemble_stiffness(const TetMesh& mesh,
                                                const ElasticMaterial& material);
+
+/// The stiffness of the chosen element (element_kind.hpp): kLinearTet as above;
+/// kAveragedNodalPressure K = K^shear + Bᵀ diag(λ / V_a) B, the λ-term on nodal volume ratios
+/// (averaged_nodal_pressure.hpp; a two-ring stencil); kAuto picks by the material's ν.
+/// @throws InvalidInput if the material is invalid.
+Eigen::SparseMatrix<double> assemble_stiffness(const TetMesh& mesh,
+                                               const ElasticMaterial& material,
+                                               ElementKind element);
 
 /// Per-tet Cauchy stress (Pa) of the displacement u (#N×3, m) under small strain, as Voigt rows
 /// [σxx σyy σzz σyz σxz σxy].

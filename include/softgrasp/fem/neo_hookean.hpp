@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "softgrasp/fem/element_kind.hpp"
 #include "softgrasp/fem/linear_elasticity.hpp"
 #include "softgrasp/fem/tet_mesh.hpp"
 
@@ -52,5 +53,13 @@ struct BodyResponse {
 BodyResponse compute_body_response(const TetMesh& mesh, const ElasticMaterial& material,
                                    MaterialModel model, const Eigen::VectorXd& u,
                                    bool with_tangent);
+
+/// The same with a choice of element (element_kind.hpp): kLinearTet sums tet_response as above,
+/// kAveragedNodalPressure evaluates the λ-term on nodal volume ratios
+/// (averaged_nodal_pressure.hpp), kAuto picks by the material's ν (resolve_element_kind).
+/// @throws InvalidInput on an invalid material or a u of the wrong size.
+BodyResponse compute_body_response(const TetMesh& mesh, const ElasticMaterial& material,
+                                   MaterialModel model, ElementKind element,
+                                   const Eigen::VectorXd& u, bool with_tangent);
 
 }  // namespace softgrasp::fem

@@ -35,6 +35,10 @@ struct NewtonContactOptions {
   double normal_force = 1.0;          ///< F = Σλ_i (N), > 0
   double friction_coefficient = 1.0;  ///< μ ≥ 0, for τ_max and e_z only
   MaterialModel material_model = MaterialModel::kNeoHookean;
+  /// Element technology (element_kind.hpp): kAuto uses the locking-free averaged nodal pressure
+  /// tet when ν > 0.45, else linear tets; the result names the one used, and warns when linear
+  /// tets run at ν > 0.45.
+  ElementKind element = ElementKind::kAuto;
   ContactMethod method = ContactMethod::kActiveSet;
   /// eq. (7)'s ε = (smoothing · δ)², in (0, 0.1]. 1e-5 matches the active set to < 1e-4 on
   /// the Hertz test; 1e-3 already lowers τ_max by 3 % (forces on nodes just off the patch).
@@ -57,9 +61,11 @@ class NewtonContactSolver {
   NewtonContactSolver& operator=(NewtonContactSolver&&) noexcept;
 
   /// Solves f_int(u) = Σ_i λ_i m e_i (eq. 9), eq. 6 (or its smoothing, eq. 7–8) and Σλ_i = F.
-  /// `iterations` counts Newton iterations over all load steps; `residual` is the force
-  /// residual ‖f_int − r_c‖∞ / F; `linear_solves` counts factorizations. Status kInvertedElement
-  /// when no step shorter than 2⁻³⁰ keeps every tet's J > 0.
+  /// `iterations` counts Newton iterations over all load steps (a neo-Hookean ANP solve adds
+  /// those of its start, the linear ANP solve of the first load step); `residual` is the force
+  /// residual ‖f_int − r_c‖∞ / F; `linear_solves` counts factorizations. `element` and
+  /// `warning` of the result name the element used (options.element resolved by ν). Status
+  /// kInvertedElement when no step shorter than 2⁻³⁰ keeps every tet's J > 0.
   /// @throws InvalidInput on out-of-range options or a bad plane.
   PlaneContactResult solve(const RigidPlane& plane, const NewtonContactOptions& options);
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "softgrasp/core/types.hpp"
+#include "softgrasp/fem/element_kind.hpp"
 #include "softgrasp/fem/linear_elasticity.hpp"
 #include "softgrasp/fem/tet_mesh.hpp"
 
@@ -97,6 +98,11 @@ struct PlaneContactResult {
   PointMatrix contact_normal;
   /// Gap linearisations (normal updates) of a RigidSurface solve; 0 for the plane solves.
   int linearizations = 0;
+  /// The element the solve used (element_kind.hpp, never kAuto); LinearContactSolver: linear tets.
+  ElementKind element = ElementKind::kLinearTet;
+  /// Non-empty when the numbers deserve caution: linear tets at ν > 0.45 lock (locking_warning).
+  /// Set by NewtonContactSolver; the LinearContactSolver solves leave it empty.
+  std::string warning;
 };
 
 /// Linear elastic fingertip held at its fixed nodes, pressed on rigid planes. Owns the mesh, the

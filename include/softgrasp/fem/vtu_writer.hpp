@@ -4,6 +4,8 @@
 /// ParaView (REFERENCES §4: tetra cell type 10).
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "softgrasp/fem/linear_elasticity.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
@@ -18,6 +20,12 @@ namespace softgrasp::fem {
 /// @throws InvalidInput if the file cannot be written or the result does not match the mesh.
 void write_vtu(const std::string& path, const TetMesh& mesh, const ElasticMaterial& material,
                const PlaneContactResult& result);
+
+/// A ParaView collection (.pvd) of .vtu files, one per time step: `entries` pairs each step's
+/// value (a sweep's normal force, N) with its .vtu file name, relative to the .pvd's folder or
+/// absolute. The text of the file; write it with any text writer.
+/// @throws InvalidInput on an empty list, a non-finite step or an empty or quoted file name.
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries);
 
 /// Writes the mesh alone (point data "fixed" only).
 /// @throws InvalidInput if the file cannot be written.

@@ -1,18 +1,17 @@
 #pragma once
 /// @file
-/// The paper's experiment (Ciocarlie, Miller & Allen 2005, §IV-B..D, Table I, Figs. 3, 5, 6) as
-/// a first cut without the kinematic hand: a cube held between two opposing soft fingerpads at
-/// the centres of two opposite faces, with the pad touching at its flat, intermediate or round
-/// location. For each location and normal force the pad FEM is pressed on a plane (the cube
+/// The paper's experiment (Ciocarlie, Miller & Allen 2005, §IV-B..D, Table I, Figs. 3, 5, 6):
+/// the built-in DLR-style hand (hand/dlr_hand.hpp) pinches a cube between its two soft distal
+/// pads at the centres of two opposite faces, with the pads touching at their flat,
+/// intermediate or round location. For each location and normal force the pad FEM is pressed on a plane (the cube
 /// face); the patch (COP, convex boundary, e_z) is mapped onto the face and the grasp quality is
 /// computed with finite-area, soft-finger and point contacts.
 ///
 /// Object frame O: origin at the cube's centre (the torque reference point), grasp axis x.
-/// Finger A touches the face x = +L/2 and pushes along n_A = −e_x (into the cube, REFERENCES
-/// §1), finger B the face x = −L/2 with n_B = +e_x; both fingers point along −z_O (finger B is
-/// finger A turned by 180° about z_O, the mirror-symmetric grasp of paper Fig. 4). The pad's
-/// in-plane coordinates (the finger's x axis projected on the contact plane, and n × it) are
-/// mapped rigidly onto the face about its centre.
+/// Finger A (the hand's f0) touches the face x = +L/2 and pushes along n_A = −e_x (into the
+/// cube, REFERENCES §1), finger B (f1) the face x = −L/2 with n_B = +e_x, the mirror-symmetric
+/// grasp of paper Fig. 4. The deformed patch is mapped into O rigidly by each pad's pose from the
+/// hand's forward kinematics.
 
 #include <cstdint>
 #include <optional>
@@ -24,6 +23,7 @@
 #include "softgrasp/core/types.hpp"
 #include "softgrasp/fem/pad_fingertip.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/hand/dlr_hand.hpp"
 #include "softgrasp/wrench/contact_wrench_set.hpp"
 
 namespace softgrasp::grasp {
@@ -61,6 +61,10 @@ struct PaperExperimentOptions {
   int max_iterations = 60;  ///< active set (linear) or Newton per load step (neo-Hookean), ≥ 1
   int load_steps = 4;       ///< neo-Hookean only: force ramp steps, ≥ 1
   WrenchSetOptions wrench_sets;   ///< linearisation of cones and ellipsoids
+  /// The built-in hand that holds the cube (its `pad` is replaced by `pad` above): per location
+  /// hand::dlr_cube_pinch gives the finger configuration, and forward kinematics places each
+  /// pad's contact patch on the cube.
+  hand::DlrHandOptions hand;
   /// Largest Qhull point set for one volume: the L∞ volume of two finite-area contacts (≈ 2.4k
   /// points after pruning) exceeds it and is null with the reason (it costs ≈ 10 s per grasp).
   std::int64_t max_hull_points = 500;
@@ -106,6 +110,10 @@ struct QualityPoint {
 struct LocationResult {
   fem::PadLocation location = fem::PadLocation::kFlat;
   fem::PadContactSite site;
+  /// The hand's pinch: DOF values (f0_base, f0_middle, f1_base, f1_middle; rad) and the cube's
+  /// pose in the palm frame.
+  Eigen::VectorXd dof_values;
+  Eigen::Isometry3d cube_pose = Eigen::Isometry3d::Identity();
   int mesh_nodes = 0;
   int mesh_tets = 0;
   double factorization_seconds = 0.0;

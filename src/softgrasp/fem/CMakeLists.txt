@@ -1,7 +1,10 @@
 target_sources(softgrasp PRIVATE
+  averaged_nodal_pressure.cpp
+  element_kind.cpp
   hertz.cpp
   force_sweep.cpp
   friction.cpp
+  gmsh_mesher.cpp
   linear_elasticity.cpp
   mesh_readers.cpp
   neo_hookean.cpp

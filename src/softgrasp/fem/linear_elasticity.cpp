@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/fem/averaged_nodal_pressure.hpp"
 
 namespace softgrasp::fem {
 
@@ -96,6 +97,19 @@ Eigen::SparseMatrix<double> assemble_stiffness(const TetMesh& mesh,
   Eigen::SparseMatrix<double> K(n, n);
   K.setFromTriplets(triplets.begin(), triplets.end());
   return K;
+}
+
+Eigen::SparseMatrix<double> assemble_stiffness(const TetMesh& mesh,
+                                               const ElasticMaterial& material,
+                                               ElementKind element) {
+  if (resolve_element_kind(element, material.poissons_ratio) ==
+      ElementKind::kAveragedNodalPressure) {
+    validate(material);
+    return compute_anp_body_response(mesh, material, MaterialModel::kLinear,
+                                     Eigen::VectorXd::Zero(3 * mesh.num_nodes()), true)
+        .tangent;
+  }
+  return assemble_stiffness(mesh, material);
 }
 
 Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> tet_stresses(

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/fem/averaged_nodal_pressure.hpp"
 
 namespace softgrasp::fem {
 
@@ -114,6 +115,16 @@ BodyResponse compute_body_response(const TetMesh& mesh, const ElasticMaterial& m
     out.tangent.setFromTriplets(triplets.begin(), triplets.end());
   }
   return out;
+}
+
+BodyResponse compute_body_response(const TetMesh& mesh, const ElasticMaterial& material,
+                                   MaterialModel model, ElementKind element,
+                                   const Eigen::VectorXd& u, bool with_tangent) {
+  if (resolve_element_kind(element, material.poissons_ratio) ==
+      ElementKind::kAveragedNodalPressure) {
+    return compute_anp_body_response(mesh, material, model, u, with_tangent);
+  }
+  return compute_body_response(mesh, material, model, u, with_tangent);
 }
 
 }  // namespace softgrasp::fem

@@ -32,8 +32,31 @@ struct NewtonContactSolver::Impl {
   std::vector<int> candidates;    // non-fixed boundary nodes
   double length_scale = 0.0;
   std::unique_ptr<LinearContactSolver> linear;  // initial guesses (built on first use)
+  // the ANP solves (built on first use): the element's K, the guess solver and the K of the
+  // patch indicator (linear tets of the same E* at a capped ν, see anp_equivalent)
+  Eigen::SparseMatrix<double> K_anp;
+  std::unique_ptr<LinearContactSolver> anp_guess;
+  Eigen::SparseMatrix<double> K_anp_indicator;
   Impl(TetMesh m, const ElasticMaterial& mat) : mesh(std::move(m)), material(mat) {}
+  // the linear stiffness of a resolved element
+  const Eigen::SparseMatrix<double>& stiffness(ElementKind element) {
+    if (element != ElementKind::kAveragedNodalPressure) return K;
+    if (K_anp.size() == 0) K_anp = assemble_stiffness(mesh, material, element);
+    return K_anp;
+  }
 };
+
+namespace {
+
+// Linear tets of the same plane-strain modulus E* = E/(1 − ν²) as `m` (the modulus of Hertz
+// contact) at ν' = min(ν, nu_cap): they do not lock at ν' ≤ 0.45, so their contact patch is close
+// to the locking-free one.
+ElasticMaterial anp_equivalent(const ElasticMaterial& m, double nu_cap) {
+  if (m.poissons_ratio <= nu_cap) return m;
+  return {m.plane_strain_modulus() * (1.0 - nu_cap * nu_cap), nu_cap};
+}
+
+}  // namespace
 
 NewtonContactSolver::NewtonContactSolver(TetMesh mesh, const ElasticMaterial& material)
     : impl_(std::make_unique<Impl>(std::move(mesh), material)) {
@@ -155,19 +178,23 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   const TetMesh& mesh = s.mesh;
   const Eigen::Index n = mesh.num_nodes();
   const double F_total = o.normal_force;
+  const ElementKind element = resolve_element_kind(o.element, s.material.poissons_ratio);
+  const Eigen::SparseMatrix<double>& K = s.stiffness(element);
 
   // distances d_i = m·(X_i − p) and nodal normal stiffness k_i = mᵀK_ii m
   Eigen::VectorXd d_node(n);
   Eigen::VectorXd k_node(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     d_node(i) = m.dot(mesh.nodes().row(i).transpose() - plane.point);
-    k_node(i) = m.dot(Eigen::Matrix3d(s.K.block(3 * i, 3 * i, 3, 3)) * m);
+    k_node(i) = m.dot(Eigen::Matrix3d(K.block(3 * i, 3 * i, 3, 3)) * m);
   }
   const std::size_t nc = s.candidates.size();
   double d_min = std::numeric_limits<double>::infinity();
   for (int c : s.candidates) d_min = std::min(d_min, d_node(c));
 
   PlaneContactResult result;
+  result.element = element;
+  result.warning = locking_warning(element, s.material.poissons_ratio);
   result.traction = Eigen::VectorXd::Zero(n);
   result.in_contact.assign(static_cast<std::size_t>(n), 0);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * n);
@@ -181,6 +208,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   SolveStatus status = SolveStatus::kConverged;
   double force_residual = 0.0;
   const bool smooth = o.method == ContactMethod::kSmoothed;
+  // round-off level of the energy: 1e-13 of the shear energy scale μ · volume
+  const double energy_noise = 1e-13 * s.material.shear_modulus() * mesh.volume();
   // smoothed: ε = (smoothing · ℓ)², ℓ the approach; start from the approach of a point load
   double ell = 0.0;
   bool ell_frozen = false;
@@ -196,13 +225,35 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
 
   // start the neo-Hookean solves from the linear elastic solution of the first load step (the
   // condensed active-set solver: one factorization), which avoids the point load of a
-  // one-node active set crushing the elements under it
-  if (o.material_model == MaterialModel::kNeoHookean) {
-    if (!s.linear) s.linear = std::make_unique<LinearContactSolver>(s.mesh, s.material);
-    PlaneContactOptions lo;
-    lo.normal_force = F_total / o.load_steps;
-    const PlaneContactResult guess = s.linear->solve(plane, lo);
-    result.linear_solves += 1;
+  // one-node active set crushing the elements under it. The ANP solves (linear or not) start from
+  // linear tets of the same E* at ν ≤ 0.45, which do not lock: their patch is within a few % of
+  // the ANP one, so few active-set updates (each a factorization of the wider ANP tangent) remain
+  const bool anp = element == ElementKind::kAveragedNodalPressure;
+  const bool warm = o.material_model == MaterialModel::kNeoHookean || anp;
+  // (a neo-Hookean ANP solve starts from the linear ANP solve: the linear tets' volume changes
+  // would give nodal pressures λ ln J̄ far above μ at ν → 0.5 and an indefinite tangent)
+  if (warm) {
+    PlaneContactResult guess;
+    if (anp && o.material_model == MaterialModel::kNeoHookean) {
+      NewtonContactOptions lo = o;
+      lo.normal_force = F_total / o.load_steps;
+      lo.material_model = MaterialModel::kLinear;
+      lo.method = ContactMethod::kActiveSet;
+      lo.load_steps = 1;
+      guess = solve(plane, lo);
+      result.iterations += guess.iterations;
+      result.linear_solves += guess.linear_solves;
+    } else {
+      std::unique_ptr<LinearContactSolver>& guess_solver = anp ? s.anp_guess : s.linear;
+      if (!guess_solver) {
+        guess_solver = std::make_unique<LinearContactSolver>(
+            s.mesh, anp ? anp_equivalent(s.material, kLockingPoissonsRatio) : s.material);
+      }
+      PlaneContactOptions lo;
+      lo.normal_force = F_total / o.load_steps;
+      guess = guess_solver->solve(plane, lo);
+      result.linear_solves += 1;
+    }
     if (guess.status == SolveStatus::kConverged) {
       for (Eigen::Index i = 0; i < n; ++i)
         u.segment<3>(3 * i) = guess.displacement.row(i).transpose();
@@ -216,7 +267,6 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
 
   for (int step = 1; step <= o.load_steps && status == SolveStatus::kConverged; ++step) {
     const double F = F_total * step / o.load_steps;
-    const bool warm = o.material_model == MaterialModel::kNeoHookean;
     if (smooth && step == 1 && !warm) {
       int closest = s.candidates.front();
       for (int c : s.candidates) {
@@ -242,7 +292,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
           u.segment<3>(3 * i) -= (m.dot(u.segment<3>(3 * i)) - (delta - d_node(i))) * m;
         }
       }
-      const BodyResponse body = compute_body_response(mesh, s.material, o.material_model, u, true);
+      const BodyResponse body =
+          compute_body_response(mesh, s.material, o.material_model, element, u, true);
       if (!body.valid) {
         status = SolveStatus::kInvertedElement;
         break;
@@ -371,7 +422,9 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
         double alpha = 1.0;
         for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
           const Eigen::VectorXd trial = u + alpha * du;
-          if (compute_body_response(mesh, s.material, o.material_model, trial, false).valid) break;
+          if (compute_body_response(mesh, s.material, o.material_model, element, trial, false)
+                  .valid)
+            break;
         }
         u += alpha * du;
         delta += alpha * dy(D);
@@ -391,13 +444,24 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
       double alpha = 1.0;
       bool accepted = false;
       for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
-        const BodyResponse trial =
-            compute_body_response(mesh, s.material, o.material_model, u + alpha * du, false);
+        const BodyResponse trial = compute_body_response(mesh, s.material, o.material_model,
+                                                         element, u + alpha * du, false);
         if (!trial.valid) continue;
         const double pi = trial.energy - F * (delta + alpha * dy(red.delta_index));
         if (pi <= pi0 + 1e-4 * alpha * slope + 1e-12 * std::abs(pi0)) {
           accepted = true;
           break;
+        }
+        // near the solution the energy change drops below the round-off of the energy sum
+        // (≈ 1e-16 of Σ μV_e per term, far above F δ · tolerance²: the nearly incompressible
+        // ANP solves reach it at residuals ~1e-9); there a decrease of the residual decides
+        if (std::abs(pi - pi0) <= energy_noise) {
+          Eigen::VectorXd trial_rhs = -(red.T.transpose() * trial.force);
+          trial_rhs(red.delta_index) += F;
+          if (trial_rhs.lpNorm<Eigen::Infinity>() < rhs.lpNorm<Eigen::Infinity>()) {
+            accepted = true;
+            break;
+          }
         }
       }
       if (!accepted) {
@@ -429,7 +493,18 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
     result.in_contact[static_cast<std::size_t>(c)] = contact ? 1 : 0;
   }
   if (status == SolveStatus::kConverged) {
-    internal::measure_patch(mesh, s.K, m, plane.point, o.friction_coefficient, F_total, &result);
+    // the patch indicator φ = k g − λ needs k of the contact's scale: an ANP K_ii grows with λ
+    // (∝ 1/(1 − 2ν)), which Hertz contact does not feel (it depends on E* only), and would pin
+    // the interpolated edge to the last contact node (−6 % on a at ν = 0.499); use linear tets of
+    // the same E* at min(ν, 0.3) instead (at ν ≤ 0.3: the linear-tet solves' own indicator)
+    const Eigen::SparseMatrix<double>* K_patch = &K;
+    if (anp) {
+      if (s.K_anp_indicator.size() == 0)
+        s.K_anp_indicator = assemble_stiffness(mesh, anp_equivalent(s.material, 0.3));
+      K_patch = &s.K_anp_indicator;
+    }
+    internal::measure_patch(mesh, *K_patch, m, plane.point, o.friction_coefficient, F_total,
+                            &result);
   }
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

@@ -112,4 +112,26 @@ void write_vtu(const std::string& path, const TetMesh& mesh) {
   write_grid(path, mesh, nullptr, nullptr);
 }
 
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries) {
+  if (entries.empty()) throw InvalidInput("pvd_collection: no .vtu files");
+  std::string text =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+      "byte_order=\"LittleEndian\">\n  <Collection>\n";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto& [step, file] = entries[i];
+    if (!std::isfinite(step)) {
+      throw InvalidInput(fmt::format("pvd_collection: step {} is not finite ({})", i, step));
+    }
+    if (file.empty() || file.find_first_of("\"<>&") != std::string::npos) {
+      throw InvalidInput(fmt::format("pvd_collection: file name {} is empty or has one of \"<>& "
+                                     "(\"{}\")",
+                                     i, file));
+    }
+    text += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                        step, file);
+  }
+  text += "  </Collection>\n</VTKFile>\n";
+  return text;
+}
+
 }  // namespace softgrasp::fem

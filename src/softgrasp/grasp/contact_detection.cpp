@@ -15,7 +15,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kPadSampleSpacing = 1e-3;  // m: pad surface sample spacing for detection
-constexpr double kLocalSurfaceRadius = 3e-3;  // m: neighbourhood for the object's local surface
+// m: neighbourhood for the object's local surface, at least three times the contact face's longest
+// edge (object/surface_query.hpp: a patch of about one face reads a curved mesh as planar)
+constexpr double kLocalSurfaceRadius = 3e-3;
 constexpr int kMaxSteps = 5000;
 
 // Sample points of each link in its own frame: the soft pad's outer surface, else the vertices
@@ -240,7 +242,15 @@ ContactDetectionResult detect_contacts(const Scene& scene) {
     c.position = cp.point;
     c.normal = -cp.normal;
     c.distance = d[l].distance;
-    c.surface = object::local_surface(object, cp, kLocalSurfaceRadius);
+    double patch = kLocalSurfaceRadius;
+    if (!object.primitive() && cp.face >= 0) {
+      const auto& f = object.mesh().faces().row(cp.face);
+      const auto& v = object.mesh().vertices();
+      for (int e = 0; e < 3; ++e) {
+        patch = std::max(patch, 3.0 * (v.row(f((e + 1) % 3)) - v.row(f(e))).norm());
+      }
+    }
+    c.surface = object::local_surface(object, cp, patch);
     if (link.soft_pad) {
       c.soft = true;
       c.pad_angle = hand::pad_location_angle(*link.soft_pad, c.link_point);

@@ -158,10 +158,19 @@ GraspAnalysis analyze_grasp(const Scene& scene, AnalysisProgress progress, void*
     const hand::Link& link = scene.hand.links()[static_cast<std::size_t>(c.link)];
     const std::string& finger_material =
         link.soft_pad ? link.soft_pad->friction_material : scene.link_material;
-    a.friction_coefficients.push_back(scene.friction_coefficient
-                                          ? *scene.friction_coefficient
-                                          : scene.friction.coefficient(scene.object.material(),
-                                                                       finger_material));
+    if (scene.friction_coefficient) {
+      a.friction_coefficients.push_back(*scene.friction_coefficient);
+      continue;
+    }
+    try {
+      a.friction_coefficients.push_back(
+          scene.friction.coefficient(scene.object.material(), finger_material));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(fmt::format(
+          "scene '{}': contact on '{}' ({} on object material '{}'): {}; set friction.mu or "
+          "friction.table", scene.name, c.link_name, finger_material, scene.object.material(),
+          e.what()));
+    }
   }
 
   // the model of contact i in evaluation e

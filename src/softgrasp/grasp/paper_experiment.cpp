@@ -10,6 +10,7 @@
 #include "softgrasp/contact/contact.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/newton_contact.hpp"
+#include "softgrasp/hand/dlr_hand.hpp"
 #include "softgrasp/wrench/grasp_quality.hpp"
 
 namespace softgrasp::grasp {
@@ -68,19 +69,17 @@ void validate(const PaperExperimentOptions& o) {
   }
 }
 
-// The rigid map of one finger's contact plane onto its cube face: x_O = c + R P_t (x_F − s),
-// with P_t the projection onto the contact plane and s the undeformed contact point.
+// The rigid map of one finger's pad frame P into the cube frame O at the pinch, from the hand's
+// forward kinematics: x_O = X_OP (x_P − δ m), m the plane's normal toward the finger, which
+// undoes the plane's advance δ so that the patch lies on the cube face.
 struct FaceMap {
-  Vec3 face_center = Vec3::Zero();
+  Eigen::Isometry3d pad_to_object = Eigen::Isometry3d::Identity();
   Vec3 normal_object = Vec3::Zero();  // n into the cube
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Vec3 site_point = Vec3::Zero();
-  Vec3 normal_finger = Vec3::Zero();
+  Vec3 plane_normal_pad = Vec3::Zero();  // m in P
+  double approach = 0.0;
 
-  Vec3 map(const Vec3& x_finger) const {
-    Vec3 d = x_finger - site_point;
-    d -= d.dot(normal_finger) * normal_finger;
-    return face_center + rotation * d;
+  Vec3 map(const Vec3& x_pad) const {
+    return pad_to_object * (x_pad - approach * plane_normal_pad);
   }
 };
 
@@ -97,19 +96,19 @@ Eigen::Matrix3d pad_plane_frame(const fem::PadContactSite& site) {
   return frame;
 }
 
-// Finger A on x = +L/2 (n = −e_x) or finger B on x = −L/2 (n = +e_x), both pointing along −z.
-FaceMap face_map(const fem::PadContactSite& site, double cube_edge, bool finger_a) {
+// Finger f0 touches the face x = +L/2 (n = −e_x), finger f1 the face x = −L/2 (n = +e_x).
+FaceMap face_map(const hand::Hand& hand, const hand::CubePinch& pinch,
+                 const fem::PadContactSite& site, const std::string& distal_link) {
+  const std::vector<Eigen::Isometry3d> poses =
+      hand.link_poses(Eigen::Isometry3d::Identity(), pinch.dof_values);
+  const int link = hand.link_index(distal_link);
+  const hand::Link& l = hand.links()[static_cast<std::size_t>(link)];
+  SOFTGRASP_CHECK(l.soft_pad.has_value(), "the built-in hand's distal links carry pads");
   FaceMap m;
-  const double sign = finger_a ? 1.0 : -1.0;
-  m.face_center = Vec3(sign * cube_edge / 2.0, 0.0, 0.0);
-  m.normal_object = Vec3(-sign, 0.0, 0.0);
-  Eigen::Matrix3d object;
-  object.col(0) = -Vec3::UnitZ();
-  object.col(2) = m.normal_object;
-  object.col(1) = object.col(2).cross(object.col(0));
-  m.rotation = object * pad_plane_frame(site).transpose();
-  m.site_point = site.point;
-  m.normal_finger = site.normal.normalized();
+  m.pad_to_object = pinch.object_pose.inverse() * poses[static_cast<std::size_t>(link)] *
+                    l.soft_pad->placement;
+  m.normal_object = (m.pad_to_object.linear() * site.normal).normalized();  // the pad pushes along its outward normal
+  m.plane_normal_pad = site.plane.normal.normalized();
   return m;
 }
 
@@ -269,8 +268,27 @@ PaperExperimentResult run_paper_experiment(const PaperExperimentOptions& options
     loc.site = fem::pad_contact_site(pad, location);
     loc.mesh_nodes = static_cast<int>(mesh.num_nodes());
     loc.mesh_tets = static_cast<int>(mesh.num_tets());
-    const FaceMap map_a = face_map(loc.site, options.cube_edge, true);
-    const FaceMap map_b = face_map(loc.site, options.cube_edge, false);
+    // the built-in hand pinching the cube at this pad location (hand::dlr_cube_pinch)
+    hand::DlrHandOptions hand_options = options.hand;
+    hand_options.pad = options.pad;
+    const hand::Hand hand = hand::make_dlr_two_finger_hand(hand_options);
+    const hand::CubePinch pinch = hand::dlr_cube_pinch(hand_options, location, options.cube_edge);
+    loc.dof_values = pinch.dof_values;
+    loc.cube_pose = pinch.object_pose;
+    FaceMap map_a = face_map(hand, pinch, loc.site, "f0_distal");
+    FaceMap map_b = face_map(hand, pinch, loc.site, "f1_distal");
+    // the pinch puts each pad's site on its face centre with the face normal
+    SOFTGRASP_CHECK((map_a.map(loc.site.point) - center_a).norm() < 1e-9 &&
+                        (map_b.map(loc.site.point) - center_b).norm() < 1e-9 &&
+                        (map_a.normal_object + Vec3::UnitX()).norm() < 1e-9,
+                    fmt::format("the built-in hand's pinch does not touch the face centres: "
+                                "A at ({:.6g}, {:.6g}, {:.6g}) n ({:.3g}, {:.3g}, {:.3g}), B at "
+                                "({:.6g}, {:.6g}, {:.6g})",
+                                map_a.map(loc.site.point).x(), map_a.map(loc.site.point).y(),
+                                map_a.map(loc.site.point).z(), map_a.normal_object.x(),
+                                map_a.normal_object.y(), map_a.normal_object.z(),
+                                map_b.map(loc.site.point).x(), map_b.map(loc.site.point).y(),
+                                map_b.map(loc.site.point).z()));
 
     std::optional<fem::LinearContactSolver> linear;
     std::optional<fem::NewtonContactSolver> newton;
@@ -316,6 +334,8 @@ PaperExperimentResult run_paper_experiment(const PaperExperimentOptions& options
       qp.point = evaluate(point_contacts, rho, options);
       if (r.status == fem::SolveStatus::kConverged) {
         const fem::ContactPatch& patch = r.patch;
+        map_a.approach = r.approach;
+        map_b.approach = r.approach;
         pt.max_torque = patch.max_torque;
         pt.e_z = patch.e_z;
         pt.contact_radius = patch.contact_radius;

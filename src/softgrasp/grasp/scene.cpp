@@ -105,12 +105,6 @@ void validate(const Scene& s) {
   if (s.friction_coefficient) {
     require_finite_nonnegative(*s.friction_coefficient, "scene: friction_coefficient");
   }
-  try {
-    (void)s.friction.coefficient(s.object.material(), s.link_material);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(fmt::format("scene '{}': link_material '{}' on object material '{}': {}",
-                                   s.name, s.link_material, s.object.material(), e.what()));
-  }
   require_finite_nonnegative(s.torque_scale, "scene: torque_scale", " (m; 0 = object max radius)");
   if (!(std::isfinite(s.contact_tolerance) && s.contact_tolerance > 0.0)) {
     throw InvalidInput(fmt::format("scene '{}': contact_tolerance: must be > 0 (m), got {}", s.name,

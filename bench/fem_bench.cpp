@@ -1,0 +1,187 @@
+// FEM contact benchmarks (issue 3 item 9): each solve reported as a ratio to one sparse Cholesky
+// factorization + one solve of the same free-DoF stiffness K_ff, measured in the same run with
+// the factorization the solvers use (src/softgrasp/fem/sparse_cholesky.hpp: CHOLMOD supernodal
+// when found). Goals: a frictionless linear contact solve ≤ 3 such factorizations, the
+// neo-Hookean pad at 25 N from rest ≤ 20, each further warm-started sweep point ≤ 5.
+// Each case runs once (Iterations(1)); the counters carry the figures (docs/performance.md).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <vector>
+
+#include "softgrasp/fem/force_sweep.hpp"
+#include "softgrasp/fem/hertz.hpp"
+#include "softgrasp/fem/newton_contact.hpp"
+#include "softgrasp/fem/pad_fingertip.hpp"
+#include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/fem/sparse_cholesky.hpp"
+#include "softgrasp/fem/sphere_fingertip.hpp"
+
+namespace softgrasp::fem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// One factorization + one solve of K_ff (the stiffness without the fixed DoFs), in seconds.
+double reference_seconds(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K) {
+  std::vector<int> free_dof;
+  for (Eigen::Index i = 0; i < mesh.num_nodes(); ++i) {
+    if (mesh.is_fixed(static_cast<int>(i))) continue;
+    for (int c = 0; c < 3; ++c) free_dof.push_back(static_cast<int>(3 * i + c));
+  }
+  std::vector<int> index(static_cast<std::size_t>(K.rows()), -1);
+  for (std::size_t k = 0; k < free_dof.size(); ++k)
+    index[static_cast<std::size_t>(free_dof[k])] = static_cast<int>(k);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int col = 0; col < K.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
+      const int r = index[static_cast<std::size_t>(it.row())];
+      const int c = index[static_cast<std::size_t>(it.col())];
+      if (r >= 0 && c >= 0) entries.emplace_back(r, c, it.value());
+    }
+  }
+  const auto n = static_cast<Eigen::Index>(free_dof.size());
+  Eigen::SparseMatrix<double> Kff(n, n);
+  Kff.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
+  const Clock::time_point t0 = Clock::now();
+  internal::SparseCholesky chol;
+  chol.factorize(Kff);
+  const Eigen::VectorXd x = chol.solve(b);
+  benchmark::DoNotOptimize(x.data());
+  return seconds_since(t0);
+}
+
+constexpr double kR = 0.01, kE = 1e6, kNu = 0.3, kF = 0.05;
+
+TetMesh sphere_mesh(double elements_across) {
+  SphereFingertipOptions o;
+  o.radius = kR;
+  o.contact_radius = hertz_sphere_on_plane(kR, kE, kNu, kF).contact_radius;
+  o.elements_across_contact = elements_across;
+  return make_sphere_fingertip(o);
+}
+
+TetMesh pad_mesh(double elements_across, double growth, double force) {
+  PadFingertipOptions o;
+  o.expected_force = force;
+  o.elements_across_contact = elements_across;
+  o.growth = growth;
+  return make_pad_fingertip(o);
+}
+
+void report(benchmark::State& state, const TetMesh& mesh, double total, double reference,
+            const PlaneContactResult& r) {
+  state.counters["nodes"] = static_cast<double>(mesh.num_nodes());
+  state.counters["contact_nodes"] = static_cast<double>(r.patch.nodes.size());
+  state.counters["iterations"] = r.iterations;
+  state.counters["linear_solves"] = r.linear_solves;
+  state.counters["converged"] = r.status == SolveStatus::kConverged ? 1 : 0;
+  state.counters["seconds"] = total;
+  state.counters["reference_seconds"] = reference;
+  state.counters["ratio"] = total / reference;
+}
+
+// Linear, frictionless: construction (stiffness + its factorization) and the contact solve.
+void linear_case(benchmark::State& state, const TetMesh& mesh, const RigidPlane& plane,
+                 double force) {
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    LinearContactSolver solver(mesh, ElasticMaterial{kE, kNu});
+    PlaneContactOptions o;
+    o.normal_force = force;
+    const PlaneContactResult r = solver.solve(plane, o);
+    const double total = seconds_since(t0);
+    const double reference = reference_seconds(solver.mesh(), solver.stiffness());
+    report(state, solver.mesh(), total, reference, r);
+    state.counters["solve_only_ratio"] = r.solve_seconds / reference;
+    // the solver's own factorization + its contact solve (stiffness assembly excluded)
+    state.counters["factor_plus_solve_ratio"] =
+        (solver.factorization_seconds() + r.solve_seconds) / reference;
+  }
+}
+
+RigidPlane sphere_plane() {
+  RigidPlane p;
+  p.point = Vec3(0.0, 0.0, -kR);
+  return p;
+}
+
+void BM_LinearSphere(benchmark::State& state) {
+  const double n = static_cast<double>(state.range(0)) / 10.0;
+  linear_case(state, sphere_mesh(n), sphere_plane(), kF);
+}
+// n = 1 ≈ 1.4k nodes, n = 6 ≈ 9.3k, n = 20 ≈ 50k
+BENCHMARK(BM_LinearSphere)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_LinearPad(benchmark::State& state) {
+  const double n = static_cast<double>(state.range(0)) / 10.0;
+  const double growth = static_cast<double>(state.range(1)) / 100.0;
+  PadFingertipOptions o;
+  const PadContactSite site = pad_contact_site(o, PadLocation::kFlat);
+  linear_case(state, pad_mesh(n, growth, 1.0), site.plane, 1.0);
+}
+BENCHMARK(BM_LinearPad)->Args({15, 300})->Args({40, 100})->Iterations(1)->Unit(benchmark::kSecond);
+
+// Neo-Hookean pad at 25 N from rest (REFERENCES §4: a/R ≈ 0.5), Newton with the active set.
+void BM_NeoHookeanPad25N(benchmark::State& state) {
+  PadFingertipOptions po;
+  const PadContactSite site = pad_contact_site(po, PadLocation::kFlat);
+  const TetMesh mesh = pad_mesh(static_cast<double>(state.range(0)) / 10.0, 1.0, 25.0);
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    NewtonContactSolver solver(mesh, ElasticMaterial{0.8e6, kNu});
+    NewtonContactOptions o;
+    o.normal_force = 25.0;
+    o.material_model = MaterialModel::kNeoHookean;
+    o.load_steps = static_cast<int>(state.range(1));
+    const PlaneContactResult r = solver.solve(site.plane, o);
+    const double total = seconds_since(t0);
+    LinearContactSolver linear(mesh, ElasticMaterial{0.8e6, kNu});
+    const double reference = reference_seconds(linear.mesh(), linear.stiffness());
+    report(state, mesh, total, reference, r);
+    state.counters["load_steps"] = static_cast<double>(o.load_steps);
+  }
+}
+BENCHMARK(BM_NeoHookeanPad25N)
+    ->Args({15, 5})
+    ->Args({40, 5})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+// A force sweep of the linear sphere: every point after the first reuses the factorization and
+// the flexibility columns; the counters give the worst and mean later-point ratio.
+void BM_LinearSphereSweep(benchmark::State& state) {
+  const TetMesh mesh = sphere_mesh(static_cast<double>(state.range(0)) / 10.0);
+  for (auto _ : state) {
+    LinearContactSolver solver(mesh, ElasticMaterial{kE, kNu});
+    const std::vector<double> forces = evenly_spaced_forces(0.02, kF, 8);
+    PlaneContactOptions o;
+    const ForceSweep sweep = sweep_forces(solver, sphere_plane(), forces, o);
+    const double reference = reference_seconds(solver.mesh(), solver.stiffness());
+    double worst = 0.0, sum = 0.0;
+    for (std::size_t i = 1; i < sweep.points.size(); ++i) {
+      worst = std::max(worst, sweep.points[i].solve_seconds);
+      sum += sweep.points[i].solve_seconds;
+    }
+    state.counters["nodes"] = static_cast<double>(mesh.num_nodes());
+    state.counters["converged"] = sweep.all_converged() ? 1 : 0;
+    state.counters["first_point_ratio"] =
+        (sweep.factorization_seconds + sweep.points[0].solve_seconds) / reference;
+    state.counters["later_point_worst_ratio"] = worst / reference;
+    state.counters["later_point_mean_ratio"] =
+        sum / static_cast<double>(sweep.points.size() - 1) / reference;
+    state.counters["reference_seconds"] = reference;
+  }
+}
+BENCHMARK(BM_LinearSphereSweep)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace softgrasp::fem
+
+BENCHMARK_MAIN();

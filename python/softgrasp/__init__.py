@@ -1,0 +1,63 @@
+"""softgrasp: grasp analysis with deformable fingers (Ciocarlie, Miller & Allen, IROS 2005).
+
+The C++ library from numpy, with the same names: contact models and their wrench sets
+(``Contact``, ``contact_wrench_set``), grasp wrench spaces and metrics (``GraspWrenchSpace``,
+``compute_epsilon``, ``compute_volume``, ``compute_grasp_quality``), the FEM fingertip
+(``softgrasp.fem``: meshes, materials, contact solvers, force sweeps) and the paper's experiment
+(``softgrasp.grasp``). SI units (m, N, Pa) throughout; arrays are float64, one point or wrench per
+row: (N, 3) points, (N, 6) wrenches [f; tau/rho].
+
+Errors: invalid input raises ``softgrasp.InvalidInput``, a ``ValueError`` with the C++ library's
+(and the CLI's) message; solver non-convergence is a ``status`` on the result, never an exception.
+Long computations release the GIL, so a thread pool evaluates grasps in parallel.
+"""
+import json as _json
+import os as _os
+
+from . import _softgrasp
+from ._softgrasp import *  # noqa: F401,F403  (the C++ names, bound one to one)
+from ._softgrasp import InvalidInput  # noqa: F401  (explicit: not picked up by * otherwise)
+import importlib as _importlib
+
+# The package's fem.py / grasp.py (not the extension's submodule objects of the same names).
+fem = _importlib.import_module(".fem", __name__)
+grasp = _importlib.import_module(".grasp", __name__)
+
+__version__ = "0.1.0"
+
+
+def _to_json(value):
+    """json.dumps fallback: numpy arrays and scalars as plain lists and numbers."""
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    raise TypeError(f"spec: {type(value).__name__} is not JSON serializable")
+
+
+def quality(spec, cone_edges=8, ellipsoid_points=40, *, ellipsoid_pattern="even",
+            linearization="inscribed", max_hull_points=1000):
+    """Grasp quality of a contacts spec: the dict that ``softgrasp quality --json`` prints.
+
+    spec: the dict form of the ``quality`` contacts file (docs/cli.md: ``{"object": {"center",
+    "torque_scale"}, "contacts": [{"position", "normal", "mu", "model", "e_z", "boundary"}]}``,
+    metres; numpy arrays allowed), or the path of such a file (str or os.PathLike).
+    cone_edges: friction-cone edges m in [3, 4096]; ellipsoid_points: soft-finger points k in
+    [5, 4096] (20 for ellipsoid_pattern="graspit20"); linearization: "inscribed" or
+    "circumscribed"; max_hull_points: largest point set for one volume hull (> 0).
+
+    Returns a dict with the same keys and values as the CLI (the CLI's own code computes it):
+    epsilon_l1/linf (N per unit normal force), their status, upper bound and [inscribed,
+    circumscribed] bounds, worst directions, volumes (None with a reason when intractable),
+    force_closure, torque_scale (m), sigma_min, isotropy, grasp_matrix_rank, ...
+
+    Raises InvalidInput (a ValueError) with the CLI's message, e.g.
+    "spec:/contacts/0/mu: must be finite and >= 0, got -1" (a path: the file's name instead of
+    "spec"). Releases the GIL while computing.
+    """
+    if isinstance(spec, (str, bytes, _os.PathLike)):
+        text, path = "", _os.fsdecode(spec)
+    else:
+        text, path = _json.dumps(spec, default=_to_json, allow_nan=False), ""
+    report = _softgrasp._quality_json(text, path, "spec", int(cone_edges), int(ellipsoid_points),
+                                      str(ellipsoid_pattern), str(linearization),
+                                      int(max_hull_points))
+    return _json.loads(report)
