@@ -117,6 +117,7 @@ nlohmann::json grasp_analysis_to_json(const grasp::Scene& scene, const grasp::Gr
     if (e.quality) {
       ej["quality"] = quality_to_json(*e.quality,
                                       Grasp(e.contacts, a.reference_point, a.torque_scale), q);
+      ej["quality"]["torque_scale_source"] = a.torque_scale_source;  // ρ is the scene's choice
     } else {
       ej["quality"] = nullptr;
       ej["reason"] = e.reason;

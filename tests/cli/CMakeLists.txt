@@ -1,5 +1,5 @@
 softgrasp_add_test(test_cli quality_command_test.cpp contact_command_test.cpp
-                   reproduce_command_test.cpp)
+                   reproduce_command_test.cpp graspit_scene_test.cpp)
 target_link_libraries(test_cli PRIVATE softgrasp_cli)
 # The real executable, end to end.
 add_test(NAME cli.version COMMAND softgrasp_app --version)
@@ -12,6 +12,16 @@ set_tests_properties(cli.bad_mu PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.contact_not_converged
          COMMAND softgrasp_app contact --force 0.05 --resolution 0.0005 --max-iterations 1)
 set_tests_properties(cli.contact_not_converged PROPERTIES WILL_FAIL TRUE)
+# The GraspIt! DLR-hand example as shipped: it names the shared files relative to itself
+# (examples/../../shared), so it runs only where they are there (graspit_scene_test.cpp runs it
+# against SOFTGRASP_SHARED_DIR wherever that is).
+if(EXISTS ${SOFTGRASP_SHARED_DIR}/graspit-models
+   AND EXISTS ${PROJECT_SOURCE_DIR}/../shared/graspit-models)
+  add_test(NAME cli.graspit_dlr_scene COMMAND softgrasp_app grasp --json --quiet
+           ${PROJECT_SOURCE_DIR}/examples/graspit_dlr_cube.json)
+  set_tests_properties(cli.graspit_dlr_scene PROPERTIES PASS_REGULAR_EXPRESSION
+                       "\"model\": \"finite_area\",[^}]*\"force_closure\": true")
+endif()
 # `softgrasp contact --surface` (curved rigid bodies) and surface-file fingers meshed by gmsh.
 softgrasp_add_test(test_cli_contact_surface contact_surface_test.cpp)
 target_link_libraries(test_cli_contact_surface PRIVATE softgrasp_cli)

@@ -154,5 +154,27 @@ TEST(GraspContactDetection, DlrHandClosesOnACubeWithBothPads) {
   EXPECT_NEAR(r.contacts[0].pad_angle, r.contacts[1].pad_angle, 1e-3);
 }
 
+TEST(GraspContactDetection, WarnsWhenAPaddedLinksRigidGeometryOverlapsTheObject) {
+  // a finger moving along −z with the default pad (flat point at z = −C = −8 mm in its frame)
+  // and a rigid vertex sticking out 0.5 mm beyond the pad: the pad stops the finger, the vertex
+  // is then 0.5 mm inside the box (less the ≤ 1e-5 m the pad stops short of touching)
+  hand::Hand h = one_joint_hand(hand::JointType::kPrismatic, -Vec3::UnitZ(), Vec3::Zero(), 0.0,
+                                0.5, Vec3(0.0, 0.0, -0.0085));
+  std::vector<hand::Link> links = h.links();
+  links[1].soft_pad = hand::SoftPad{};
+  Scene s = box_scene(hand::Hand("padded", links, h.joints(), h.dofs()), Vec3(0.0, 0.0, -0.1),
+                      Vec3(0.04, 0.04, 0.04));
+  s.link_material = "wood";
+  s.object = object::Object::from_primitive("box", object::Primitive::box(Vec3::Constant(0.04)),
+                                            "plastic");
+  const ContactDetectionResult r = detect_contacts(s);
+  ASSERT_EQ(r.contacts.size(), 1u);
+  EXPECT_TRUE(r.contacts[0].soft);
+  // the box top is at z = −0.08: the pad's flat point reaches it at q = 0.072
+  EXPECT_NEAR(r.dof_values(0), 0.072, s.contact_tolerance);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_THAT(r.warnings[0], HasSubstr("its rigid geometry overlaps object 'box' by 0.49"));
+}
+
 }  // namespace
 }  // namespace softgrasp::grasp

@@ -26,7 +26,7 @@ namespace softgrasp::grasp {
 /// A detected contact, in the object frame O.
 struct DetectedContact {
   int link = -1;            ///< index into the hand's links
-  std::string link_name;
+  std::string link_name;  ///< the link's name
   Vec3 position = Vec3::Zero();  ///< on the object's surface (m)
   Vec3 normal = Vec3::UnitZ();   ///< unit normal into the object (n, REFERENCES §1)
   double distance = 0.0;         ///< link-to-object signed distance at detection (m; < 0: overlap)
@@ -35,7 +35,7 @@ struct DetectedContact {
   /// Soft pads: the tilt θ (deg) of the pad normal at the touching point (hand::pad_location_angle)
   /// and the nearest named location of fem::PadFingertipOptions.
   double pad_angle = 0.0;
-  fem::PadLocation pad_location = fem::PadLocation::kFlat;
+  fem::PadLocation pad_location = fem::PadLocation::kFlat;  ///< see pad_angle
   object::LocalSurface surface;  ///< the object's local surface at the contact
   Eigen::Isometry3d link_to_object = Eigen::Isometry3d::Identity();  ///< X_OL
 };
@@ -47,10 +47,14 @@ struct MissedFinger {
   double distance = 0.0;  ///< its final distance to the object (m)
 };
 
+/// What detect_contacts found.
 struct ContactDetectionResult {
   Eigen::VectorXd dof_values;  ///< final DOF values
   std::vector<DetectedContact> contacts;  ///< ordered by link index
-  std::vector<MissedFinger> missed;
+  std::vector<MissedFinger> missed;  ///< closing fingers that touched nothing
+  /// E.g. a padded link whose own rigid geometry overlaps the object at the final configuration
+  /// (the pad is badly placed: it should stand proud of the link by more than its compression).
+  std::vector<std::string> warnings;
   int steps = 0;  ///< closing iterations
   double seconds = 0.0;
 };

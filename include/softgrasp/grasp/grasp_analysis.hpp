@@ -21,8 +21,8 @@ namespace softgrasp::grasp {
 /// The FEM solve of one soft-pad contact.
 struct SoftContactSolve {
   int contact = -1;  ///< index into GraspAnalysis::detection.contacts
-  int mesh_nodes = 0;
-  int mesh_tets = 0;
+  int mesh_nodes = 0;  ///< nodes of the pad mesh
+  int mesh_tets = 0;   ///< tetrahedra of the pad mesh
   /// The rigid body the pad was pressed on: "plane", "sphere" or "cylinder" (a saddle or
   /// irregular mesh neighbourhood falls back to its tangent plane, with a warning).
   std::string surface;
@@ -31,17 +31,17 @@ struct SoftContactSolve {
 
 /// One evaluation: the contacts of one model and the grasp quality.
 struct ModelEvaluation {
-  ModelRequest request;
+  ModelRequest request;  ///< the model evaluated
   std::vector<Contact> contacts;  ///< object frame; empty when not built
   /// nullopt with `reason` when the model could not be built (a FEM solve that did not converge,
   /// a degenerate patch) or the quality computation failed.
   std::optional<GraspQuality> quality;
-  std::string reason;
+  std::string reason;  ///< why `quality` is nullopt; empty otherwise
 };
 
 /// Everything the pipeline produced, returned by value.
 struct GraspAnalysis {
-  ContactDetectionResult detection;
+  ContactDetectionResult detection;  ///< the contacts (object frame) and final DOF values
   std::vector<double> normal_forces;          ///< f_n (N) per contact
   std::vector<double> friction_coefficients;  ///< μ per contact
   std::vector<std::optional<SoftContactSolve>> fem;  ///< per contact; set for solved soft contacts
@@ -49,9 +49,9 @@ struct GraspAnalysis {
   double torque_scale = 0.0;            ///< ρ (m)
   std::string torque_scale_source;      ///< "scene" or "object max radius"
   std::vector<ModelEvaluation> evaluations;  ///< one per Scene::models, same order
-  std::vector<std::string> warnings;
-  double fem_seconds = 0.0;
-  double quality_seconds = 0.0;
+  std::vector<std::string> warnings;  ///< one line each (e.g. a surface fallback)
+  double fem_seconds = 0.0;      ///< FEM wall time (s)
+  double quality_seconds = 0.0;  ///< grasp-quality wall time (s)
   /// True when every FEM solve converged and every evaluation has a quality.
   bool complete() const;
 };

@@ -48,9 +48,9 @@ struct PadContactProblem {
 
 /// The solved contact, returned by value.
 struct PadContactSolution {
-  fem::SolveStatus status = fem::SolveStatus::kMaxIterations;
-  int iterations = 0;
-  double residual = 0.0;
+  fem::SolveStatus status = fem::SolveStatus::kMaxIterations;  ///< kConverged, or why not
+  int iterations = 0;     ///< solver iterations
+  double residual = 0.0;  ///< final residual of the solve
   double solve_seconds = 0.0;  ///< FEM wall time (s), stiffness and factorization included
   double approach = 0.0;       ///< δ (m) beyond first touch
   /// s (m): the surface was moved by s along d to touch the undeformed pad (> 0: closed a gap,

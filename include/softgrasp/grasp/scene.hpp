@@ -38,7 +38,7 @@ ModelChoice parse_model_choice(const std::string& name);
 /// (no soft pad) always use the point model, except under kSoftFinger, where the given e_z
 /// applies to every contact.
 struct ModelRequest {
-  ModelChoice model = ModelChoice::kFiniteArea;
+  ModelChoice model = ModelChoice::kFiniteArea;  ///< the model of the soft-pad contacts
   double e_z = 0.0;  ///< kSoftFinger only: e_z (m) ≥ 0
 };
 
@@ -76,7 +76,7 @@ struct Scene {
   Scene(hand::Hand hand_model, object::Object grasped_object)
       : hand(std::move(hand_model)), object(std::move(grasped_object)) {}
 
-  std::string name = "scene";
+  std::string name = "scene";  ///< the scene's name in reports
   hand::Hand hand;
   Eigen::Isometry3d hand_pose = Eigen::Isometry3d::Identity();  ///< X_W,root (m)
   JointSetting joints;
@@ -88,6 +88,7 @@ struct Scene {
   /// Overrides the friction table for every contact when set (μ ≥ 0).
   std::optional<double> friction_coefficient;
   GripForce grip;
+  /// The evaluations, in order (default: pcwf, sfc_fem, finite_area).
   std::vector<ModelRequest> models = {{ModelChoice::kPoint, 0.0},
                                       {ModelChoice::kSoftFingerFem, 0.0},
                                       {ModelChoice::kFiniteArea, 0.0}};

@@ -252,6 +252,17 @@ ContactDetectionResult detect_contacts(const Scene& scene) {
     }
     c.surface = object::local_surface(object, cp, patch);
     if (link.soft_pad) {
+      // the pad decides the contact; its link's rigid geometry must stay clear of the object
+      double rigid = std::numeric_limits<double>::infinity();
+      for (const auto& mesh : link.geometry) {
+        rigid = std::min(rigid, link_distance(object, mesh.vertices(), c.link_to_object).distance);
+      }
+      if (rigid < -tol) {
+        result.warnings.push_back(fmt::format(
+            "link '{}': its rigid geometry overlaps object '{}' by {:.3g} mm while its pad "
+            "touches; place the pad farther out of the link",
+            link.name, object.name(), -1e3 * rigid));
+      }
       c.soft = true;
       c.pad_angle = hand::pad_location_angle(*link.soft_pad, c.link_point);
       c.pad_location = nearest_location(link.soft_pad->pad, c.pad_angle);

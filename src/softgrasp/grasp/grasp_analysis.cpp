@@ -137,6 +137,7 @@ GraspAnalysis analyze_grasp(const Scene& scene, AnalysisProgress progress, void*
   };
   GraspAnalysis a;
   a.detection = detect_contacts(scene);
+  a.warnings = a.detection.warnings;
   const auto& contacts = a.detection.contacts;
   const std::size_t n = contacts.size();
   report(fmt::format("contacts: {} detected in {} steps ({:.2f} s)", n, a.detection.steps,

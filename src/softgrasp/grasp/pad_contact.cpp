@@ -150,28 +150,10 @@ PadContactSolution solve_pad_contact(const fem::TetMesh& pad_mesh,
   const fem::RigidSurface& surface = t.surface;
   const Vec3& d = t.direction;
 
+  // the solver's view: the touching plane (or curved surface) and the force along d
+  const fem::RigidPlane plane{surface.point, d};
   fem::PlaneContactResult r;
-  if (problem.model == fem::MaterialModel::kLinear &&
-      surface.shape == fem::RigidSurfaceShape::kPlane) {
-    // the plane solve: one condensed active-set problem, no gap re-linearisation
-    fem::LinearContactSolver solver(pad_mesh, problem.material);
-    fem::PlaneContactOptions o;
-    o.normal_force = problem.normal_force;
-    o.friction_coefficient = problem.friction_coefficient;
-    o.max_iterations = problem.max_iterations;
-    fem::RigidPlane plane;
-    plane.point = surface.point;
-    plane.normal = d;
-    r = solver.solve(plane, o);
-  } else if (problem.model == fem::MaterialModel::kLinear) {
-    fem::LinearContactSolver solver(pad_mesh, problem.material);
-    fem::SurfaceContactOptions o;
-    o.normal_force = problem.normal_force;
-    o.friction_coefficient = problem.friction_coefficient;
-    o.approach_direction = d;
-    o.max_iterations = problem.max_iterations;
-    r = solver.solve(surface, o);
-  } else {
+  if (problem.model == fem::MaterialModel::kNeoHookean) {
     fem::NewtonContactSolver solver(pad_mesh, problem.material);
     fem::NewtonContactOptions o;
     o.normal_force = problem.normal_force;
@@ -179,10 +161,21 @@ PadContactSolution solve_pad_contact(const fem::TetMesh& pad_mesh,
     o.material_model = fem::MaterialModel::kNeoHookean;
     o.max_iterations = problem.max_iterations;
     o.load_steps = problem.load_steps;
-    fem::RigidPlane plane;
-    plane.point = surface.point;
-    plane.normal = d;
     r = solver.solve(plane, o);
+  } else if (surface.shape == fem::RigidSurfaceShape::kPlane) {
+    // the plane solve: one condensed active-set problem, no gap re-linearisation
+    fem::PlaneContactOptions o;
+    o.normal_force = problem.normal_force;
+    o.friction_coefficient = problem.friction_coefficient;
+    o.max_iterations = problem.max_iterations;
+    r = fem::LinearContactSolver(pad_mesh, problem.material).solve(plane, o);
+  } else {
+    fem::SurfaceContactOptions o;
+    o.normal_force = problem.normal_force;
+    o.friction_coefficient = problem.friction_coefficient;
+    o.approach_direction = d;
+    o.max_iterations = problem.max_iterations;
+    r = fem::LinearContactSolver(pad_mesh, problem.material).solve(surface, o);
   }
 
   PadContactSolution s;
