@@ -24,9 +24,11 @@ set(_doc_headers
   fem/force_sweep.hpp fem/friction.hpp fem/hertz.hpp fem/linear_elasticity.hpp
   fem/mesh_readers.hpp fem/neo_hookean.hpp fem/newton_contact.hpp fem/pad_fingertip.hpp
   fem/plane_contact.hpp fem/rigid_surface.hpp fem/sphere_fingertip.hpp fem/tet_mesh.hpp
-  fem/vtu_writer.hpp grasp/paper_experiment.hpp)
+  fem/vtu_writer.hpp grasp/paper_experiment.hpp grasp/scene.hpp grasp/contact_detection.hpp
+  grasp/pad_contact.hpp grasp/grasp_analysis.hpp io/scene_file.hpp)
 list(TRANSFORM _doc_headers PREPEND ${PROJECT_SOURCE_DIR}/include/softgrasp/)
-list(APPEND _doc_headers ${PROJECT_SOURCE_DIR}/apps/softgrasp/quality_command.hpp)
+list(APPEND _doc_headers ${PROJECT_SOURCE_DIR}/apps/softgrasp/quality_command.hpp
+     ${PROJECT_SOURCE_DIR}/apps/softgrasp/grasp_command.hpp)
 set(_doc_out ${CMAKE_CURRENT_BINARY_DIR}/generated/softgrasp_docstrings.hpp)
 add_custom_command(
   OUTPUT ${_doc_out}
@@ -38,7 +40,8 @@ add_custom_command(
 
 pybind11_add_module(_softgrasp MODULE NO_EXTRAS  # no LTO: the bindings are thin; keeps CI builds short
   src/module.cpp src/arrays.cpp src/bind_core.cpp src/bind_geometry.cpp src/bind_contact.cpp
-  src/bind_wrench.cpp src/bind_fem.cpp src/bind_grasp.cpp src/bind_quality.cpp ${_doc_out})
+  src/bind_wrench.cpp src/bind_fem.cpp src/bind_grasp.cpp src/bind_quality.cpp
+  src/bind_pipeline.cpp ${_doc_out})
 target_include_directories(_softgrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(_softgrasp PRIVATE softgrasp softgrasp_cli nlohmann_json::nlohmann_json fmt::fmt

@@ -4,7 +4,8 @@ The C++ library from numpy, with the same names: contact models and their wrench
 (``Contact``, ``contact_wrench_set``), grasp wrench spaces and metrics (``GraspWrenchSpace``,
 ``compute_epsilon``, ``compute_volume``, ``compute_grasp_quality``), the FEM fingertip
 (``softgrasp.fem``: meshes, materials, contact solvers, force sweeps) and the paper's experiment
-(``softgrasp.grasp``). SI units (m, N, Pa) throughout; arrays are float64, one point or wrench per
+(``softgrasp.grasp``), with scenes and the grasp pipeline (``softgrasp.grasp.read_scene_file``,
+``analyze_grasp``; ``softgrasp.grasp_scene`` gives the dict of ``softgrasp grasp --json``). SI units (m, N, Pa) throughout; arrays are float64, one point or wrench per
 row: (N, 3) points, (N, 6) wrenches [f; tau/rho].
 
 Errors: invalid input raises ``softgrasp.InvalidInput``, a ``ValueError`` with the C++ library's
@@ -60,4 +61,31 @@ def quality(spec, cone_edges=8, ellipsoid_points=40, *, ellipsoid_pattern="even"
     report = _softgrasp._quality_json(text, path, "spec", int(cone_edges), int(ellipsoid_points),
                                       str(ellipsoid_pattern), str(linearization),
                                       int(max_hull_points))
+    return _json.loads(report)
+
+
+def grasp_scene(spec):
+    """One grasp end to end: the dict that ``softgrasp grasp SCENE --json`` prints.
+
+    spec: the dict form of a scene file (docs/scene.md: ``{"softgrasp_scene": 1, "hand": {...},
+    "object": {...}, "object_pose", "joints", "grip", "models", "fem", "quality", ...}``, metres;
+    numpy arrays allowed; relative file references resolve against the current directory), or
+    the path of a scene file (str or os.PathLike; references resolve against its folder).
+
+    Returns a dict with the same keys and values as the CLI (the CLI's own code computes it):
+    scene, hand, object, dof_values, detection, contacts (link, position, normal, soft,
+    normal_force, mu, pad angle and location, fem: status, e_z, max_torque, contact_radius,
+    pressure_center, boundary, ...), torque_scale, evaluations (model, quality as
+    ``softgrasp.quality`` reports it, or None with a reason), warnings, complete, timings.
+
+    Raises InvalidInput (a ValueError) with the CLI's message, e.g.
+    "spec:/grip_froce: unknown field" (a path: the file's name instead of "spec"). FEM
+    non-convergence is a status in the dict, never an exception. Releases the GIL while
+    computing; ``softgrasp.grasp.analyze_grasp`` gives the same results as objects.
+    """
+    if isinstance(spec, (str, bytes, _os.PathLike)):
+        text, path = "", _os.fsdecode(spec)
+    else:
+        text, path = _json.dumps(spec, default=_to_json, allow_nan=False), ""
+    report = _softgrasp.grasp._grasp_json(text, path, "spec", _os.getcwd())
     return _json.loads(report)

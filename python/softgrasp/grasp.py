@@ -2,7 +2,12 @@
 
 ``run_paper_experiment(PaperExperimentOptions(...))`` presses the pad FEM on the cube faces at
 each force and location and evaluates finite-area, soft-finger and point contacts (Table I,
-Figs. 3, 5, 6). Scenes and the grasp pipeline will be added here as they land in C++.
+Figs. 3, 5, 6).
+
+Scenes and the grasp pipeline: ``read_scene_file(path)`` / ``parse_scene(json_text, label,
+base_dir)`` give a ``Scene`` (docs/scene.md); ``analyze_grasp(scene)`` detects the contacts, solves
+the pad FEM of each soft contact and evaluates every requested contact model, returning a
+read-only ``GraspAnalysis`` (``softgrasp.grasp_scene`` gives the CLI's ``grasp --json`` dict).
 """
 from . import _softgrasp as _ext
 

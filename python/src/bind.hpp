@@ -27,6 +27,8 @@ void bind_wrench(py::module_& m);
 void bind_quality(py::module_& m);
 void bind_fem(py::module_& fem);
 void bind_grasp(py::module_& grasp);
+/// Scenes and the grasp pipeline, in the `grasp` submodule.
+void bind_pipeline(py::module_& grasp);
 
 /// "(5, 4)" for the array's shape.
 std::string shape_string(const py::array& a);

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_softgrasp, m) {
   sp::bind_fem(fem);
   pybind11::module_ grasp = m.def_submodule("grasp", softgrasp::python::doc::paper_experiment::file_);
   sp::bind_grasp(grasp);
+  sp::bind_pipeline(grasp);
 }
