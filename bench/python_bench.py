@@ -6,7 +6,8 @@ Python (softgrasp module) and from C++ (bench_python_overhead) on the same grasp
     targets _softgrasp and bench_python_overhead built there)
 
 Per grasp both do the same work: 4 Contact.soft_finger from (3,) arrays → Grasp → contact wrench
-sets (4 × 40) → GraspWrenchSpace(L1) → compute_epsilon (exact). The sums of epsilon must agree
+sets (4 × 40) → GraspWrenchSpace(L1) → compute_epsilon (exact); Python builds the space with
+GraspWrenchSpace(grasp, type), which keeps the wrench sets in C++. The sums of epsilon must agree
 exactly (same inputs, same C++ code). Also timed: the same loop on a 2-thread pool (the GIL is
 released in compute_epsilon), and softgrasp.quality(dict) (the CLI's full report: both spaces,
 bounds, volumes; much more work per grasp).
@@ -50,7 +51,7 @@ def epsilon_l1(grasp):
     p, n = grasp
     contacts = [sg.Contact.soft_finger(p[i], n[i], MU, E_Z) for i in range(4)]
     g = sg.Grasp(contacts)
-    gws = sg.GraspWrenchSpace(sg.compute_contact_wrench_sets(g), sg.GwsType.kL1)
+    gws = sg.GraspWrenchSpace(g, sg.GwsType.kL1)  # wrench sets built in C++
     return sg.compute_epsilon(gws).epsilon
 
 

@@ -117,6 +117,13 @@ void bind_spaces(py::module_& m) {
            }),
            py::arg("contact_sets"), py::arg("type"),
            "contact_sets: one (#W_i, 6) array per contact (unit normal force); type: GwsType.")
+      .def(py::init([](const Grasp& grasp, GwsType type, const WrenchSetOptions& options) {
+             // the wrench sets stay in C++: no round trip through numpy
+             return GraspWrenchSpace(compute_contact_wrench_sets(grasp, options), type);
+           }),
+           py::arg("grasp"), py::arg("type"), py::arg("options") = WrenchSetOptions{},
+           "The space of a Grasp: its contact wrench sets (compute_contact_wrench_sets with "
+           "`options`) built in C++, without the numpy round trip of the list form.")
       .def_property_readonly("type", &GraspWrenchSpace::type, "The GwsType.")
       .def_property_readonly("contact_sets", &GraspWrenchSpace::contact_sets,
                              "The contacts' wrench sets, each (#W_i, 6).")

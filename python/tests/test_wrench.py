@@ -69,6 +69,8 @@ def test_space_from_numpy_equals_quality_dict(model):
         gws = sg.GraspWrenchSpace([np.array(s) for s in sets], type_)
         eps = sg.compute_epsilon(gws)
         assert eps.epsilon == report["epsilon_" + key]
+        # ... and so does the space built from the Grasp itself (wrench sets kept in C++)
+        assert sg.compute_epsilon(sg.GraspWrenchSpace(grasp, type_)).epsilon == eps.epsilon
         assert sg.quality_status_name(eps.status) == report["epsilon_" + key + "_status"]
         assert list(eps.worst_direction) == report["worst_direction_" + key]
 
