@@ -243,15 +243,7 @@ ContactRequest parse_request(const ContactArgs& a) {
     }
     r.material.poissons_ratio = nu;
   }
-  if (!a.material.empty()) {
-    if (a.material == "linear") {
-      r.model = fem::MaterialModel::kLinear;
-    } else if (a.material == "neo-hookean") {
-      r.model = fem::MaterialModel::kNeoHookean;
-    } else {
-      reject("--material", fmt::format("must be linear or neo-hookean, got \"{}\"", a.material));
-    }
-  }
+  if (!a.material.empty()) r.model = fem::parse_material_model(a.material, "--material");
   if (!a.element.empty()) r.element = fem::parse_element_kind(a.element, "--element");
   if (!a.contact_method.empty()) {
     if (a.contact_method == "active-set") {

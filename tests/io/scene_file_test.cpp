@@ -139,7 +139,7 @@ TEST(SceneFile, ErrorsNameTheFieldAndValue) {
   EXPECT_THAT(error_of(with(R"("object_pose": {"rpy_deg": [0, 0, 1], "quaternion": [1, 0, 0, 0]})")),
               HasSubstr("s.json:/object_pose: give at most one of"));
   EXPECT_THAT(error_of(with(R"("fem": {"material": "rubber"})")),
-              HasSubstr("s.json:/fem/material: unknown material 'rubber'"));
+              HasSubstr("s.json:/fem/material: must be linear or neo-hookean, got \"rubber\""));
   EXPECT_THAT(error_of(R"({"softgrasp_scene": 1, "hand": {"builtin": "shadow"},
                           "object": {"primitive": "box", "size": [1, 1, 1]}})"),
               HasSubstr("s.json:/hand/builtin: unknown built-in hand 'shadow'"));

@@ -5,6 +5,8 @@
 /// forces and tangent stiffness of a body, and the same three for linear elasticity so that
 /// solvers can treat both alike.
 
+#include <string>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
@@ -22,6 +24,8 @@ enum class MaterialModel {
 
 /// "linear", "neo-hookean".
 const char* to_string(MaterialModel model);
+/// Inverse of to_string. @throws InvalidInput "<where>: must be linear or neo-hookean, got "x"".
+MaterialModel parse_material_model(const std::string& text, const std::string& where);
 
 /// Energy (J), nodal internal forces (N, 12: corner a, axis i at 3a+i; the energy gradient) and
 /// tangent stiffness (N/m, the force Jacobian) of one tet. `valid` is false, and the other

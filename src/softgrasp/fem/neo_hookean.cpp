@@ -21,6 +21,13 @@ const char* to_string(MaterialModel model) {
   return "unknown";
 }
 
+MaterialModel parse_material_model(const std::string& text, const std::string& where) {
+  for (MaterialModel model : {MaterialModel::kLinear, MaterialModel::kNeoHookean}) {
+    if (text == to_string(model)) return model;
+  }
+  throw InvalidInput(fmt::format("{}: must be linear or neo-hookean, got \"{}\"", where, text));
+}
+
 TetResponse tet_response(const Eigen::Matrix<double, 4, 3>& X, const Eigen::Matrix<double, 4, 3>& u,
                          const ElasticMaterial& material, MaterialModel model, bool with_tangent) {
   TetResponse r;

@@ -26,6 +26,11 @@ bool needs_fem(const ModelRequest& m) {
   return m.model == ModelChoice::kSoftFingerFem || m.model == ModelChoice::kFiniteArea;
 }
 
+// The tangent plane of the object's local surface (the fallback for shapes the solve lacks).
+fem::RigidSurface tangent_plane(const object::LocalSurface& s) {
+  return fem::RigidSurface::plane(fem::RigidPlane{s.point, s.normal});
+}
+
 // The object's local surface as a rigid body for the FEM (object frame).
 fem::RigidSurface rigid_surface(const object::LocalSurface& s, std::string& kind,
                                 std::vector<std::string>& warnings, const std::string& link) {
@@ -36,10 +41,7 @@ fem::RigidSurface rigid_surface(const object::LocalSurface& s, std::string& kind
         "pressed on its tangent plane",
         link, -1e3 * s.radius));
     kind = "plane";
-    fem::RigidPlane plane;
-    plane.point = s.point;
-    plane.normal = s.normal;
-    return fem::RigidSurface::plane(plane);
+    return tangent_plane(s);
   }
   switch (s.kind) {
     case Kind::kSphere:
@@ -58,10 +60,7 @@ fem::RigidSurface rigid_surface(const object::LocalSurface& s, std::string& kind
       break;
   }
   kind = "plane";
-  fem::RigidPlane plane;
-  plane.point = s.point;
-  plane.normal = s.normal;
-  return fem::RigidSurface::plane(plane);
+  return tangent_plane(s);
 }
 
 // The pad's tet mesh for a contact at tilt θ (deg): the parametric pad graded there, or the
@@ -209,10 +208,7 @@ GraspAnalysis analyze_grasp(const Scene& scene, AnalysisProgress progress, void*
           "contact on '{}': the neo-Hookean solver takes planes only; the pad is pressed on the "
           "{}'s tangent plane",
           c.link_name, s.surface));
-      fem::RigidPlane plane;
-      plane.point = c.surface.point;
-      plane.normal = c.surface.normal;
-      p.surface = fem::RigidSurface::plane(plane);
+      p.surface = tangent_plane(c.surface);
       s.surface = "plane";
     }
     p.contact_point = c.position;

@@ -374,14 +374,8 @@ grasp::Scene parse_scene(const std::string& json_text, const std::string& label,
     reject_unknown_members(f, {"material", "elements_across_contact", "max_iterations", "load_steps"},
                            fa);
     if (f.contains("material")) {
-      const std::string m = read_string(f["material"], fa / "material");
-      if (m == "linear") {
-        s.fem.model = fem::MaterialModel::kLinear;
-      } else if (m == "neo-hookean") {
-        s.fem.model = fem::MaterialModel::kNeoHookean;
-      } else {
-        (fa / "material").fail(fmt::format("unknown material '{}'; expected linear, neo-hookean", m));
-      }
+      s.fem.model = fem::parse_material_model(read_string(f["material"], fa / "material"),
+                                              (fa / "material").str());
     }
     if (f.contains("elements_across_contact")) {
       s.fem.elements_across_contact =
