@@ -19,6 +19,7 @@
 #include "softgrasp/fem/newton_contact.hpp"
 #include "softgrasp/fem/pad_fingertip.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
 #include "softgrasp/fem/sparse_cholesky.hpp"
 #include "softgrasp/fem/sphere_fingertip.hpp"
 
@@ -102,8 +103,9 @@ void BM_LinearSphere(benchmark::State& state) {
   const double n = static_cast<double>(state.range(0)) / 10.0;
   linear_case(state, sphere_mesh(n), sphere_plane(), kF);
 }
-// n = 1 ≈ 1.4k nodes, n = 6 ≈ 9.3k, n = 20 ≈ 50k
-BENCHMARK(BM_LinearSphere)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
+// n = 1 ≈ 1.4k nodes, n = 6 ≈ 9.3k, n = 12 ≈ 24k (1.2k contact nodes); n = 20 ≈ 59k has 4k
+// contact nodes and takes ≈ 20 min here (docs/performance.md): add ->Arg(200) to run it
+BENCHMARK(BM_LinearSphere)->Arg(10)->Arg(60)->Arg(120)->Iterations(1)->Unit(benchmark::kSecond);
 
 // Friction-coupled torsion (friction_coupled.hpp) on the same sphere meshes: the frictionless
 // solve plus the unsymmetric active set and its slip/COR updates, against the same reference.
@@ -123,6 +125,32 @@ void BM_CoupledTorsionSphere(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CoupledTorsionSphere)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The same sphere meshes pressed on a rigid ball of radius 2R (rigid_surface.hpp): the curved
+// solve needs the 3×3 flexibility blocks of its contact nodes (three half solves each) and
+// re-linearises the gap a few times.
+void BM_LinearSphereOnBall(benchmark::State& state) {
+  const double n = static_cast<double>(state.range(0)) / 10.0;
+  const TetMesh mesh = sphere_mesh(n);
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    const double c0 = process_cpu_seconds();
+    LinearContactSolver solver(mesh, ElasticMaterial{kE, kNu});
+    SurfaceContactOptions o;
+    o.normal_force = kF;
+    const PlaneContactResult r =
+        solver.solve(RigidSurface::sphere(Vec3(0.0, 0.0, -3.0 * kR), 2.0 * kR), o);
+    const double total = seconds_since(t0);
+    const double cpu_total = process_cpu_seconds() - c0;
+    double cpu_reference = 0.0;
+    const double reference = reference_seconds(solver.mesh(), solver.stiffness(), &cpu_reference);
+    report(state, solver.mesh(), total, reference, r, cpu_total, cpu_reference);
+    state.counters["factor_plus_solve_ratio"] =
+        (solver.factorization_seconds() + r.solve_seconds) / reference;
+    state.counters["linearizations"] = r.linearizations;
+  }
+}
+BENCHMARK(BM_LinearSphereOnBall)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_LinearPad(benchmark::State& state) {
   const double n = static_cast<double>(state.range(0)) / 10.0;

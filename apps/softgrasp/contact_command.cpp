@@ -344,13 +344,6 @@ ContactRequest parse_request(const ContactArgs& a) {
     reject("--smoothing",
            fmt::format("only used with --contact-method smoothed, got {}", a.smoothing));
   }
-  if (r.body.shape != fem::RigidSurfaceShape::kPlane &&
-      r.method == fem::ContactMethod::kSmoothed) {
-    reject("--contact-method", fmt::format("smoothed takes planes only (curved bodies are solved "
-                                           "by the active set), got --surface \"{}\"; use "
-                                           "active-set",
-                                           a.surface));
-  }
   // exports
   if (!a.mujoco_force.empty()) {
     const double f = parse_positive("--mujoco-force", a.mujoco_force, " (N)");
@@ -377,10 +370,11 @@ ContactRequest parse_request(const ContactArgs& a) {
   r.json = a.json;
   r.coupled_friction = a.coupled_friction;
   r.limit_surface = a.limit_surface;
-  if (r.coupled_friction && r.body.shape != fem::RigidSurfaceShape::kPlane) {
+  if (r.coupled_friction && r.body.shape != fem::RigidSurfaceShape::kPlane &&
+      r.method == fem::ContactMethod::kSmoothed) {
     reject("--coupled-friction",
-           fmt::format("needs --surface plane (friction-coupled contact with a curved rigid body "
-                       "is not implemented), got --surface {}",
+           fmt::format("with a curved --surface takes --contact-method active-set (the "
+                       "friction-coupled curved solve), got smoothed and --surface {}",
                        r.body.text));
   }
   if ((r.coupled_friction || r.limit_surface) && !r.json) {
@@ -547,7 +541,7 @@ class ContactSolver {
   }
 
   // A curved rigid body moved toward the finger along `direction` (the Newton solver: active set
-  // only, parse_request rejects the smoothed method).
+  // or the smoothed eq. 7).
   PlaneContactResult solve(const fem::RigidSurface& body, const Vec3& direction, double force) {
     if (newton_) return newton_->solve(body, direction, newton_options(force));
     fem::SurfaceContactOptions o;
@@ -558,9 +552,8 @@ class ContactSolver {
     return linear_->solve(body, o);
   }
 
-  // Torsion about the pressure centre with the friction loads deforming the finger (planes only;
-  // parse_request rejects curved bodies). The Newton solve starts from `frictionless`, the
-  // converged frictionless solution at this force.
+  // Torsion about the pressure centre with the friction loads deforming the finger. The Newton
+  // solve starts from `frictionless`, the converged frictionless solution at this force.
   fem::FrictionCoupledResult coupled_torsion(const fem::RigidPlane& plane, double force,
                                              const PlaneContactResult& frictionless) {
     if (newton_) {
@@ -573,6 +566,17 @@ class ContactSolver {
     o.friction_coefficient = request_.mu;
     if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
     return linear_->solve(plane, o, fem::SlidingFriction{});
+  }
+
+  // The same against a curved rigid body moved along `direction`: always the Newton fixed point
+  // (the condensed linear curved solve has no friction coupling), with --material linear on the
+  // mesh's own Newton solver; `frictionless` (from either solver: the same equations) starts it.
+  fem::FrictionCoupledResult coupled_torsion(const fem::RigidSurface& body, const Vec3& direction,
+                                             double force, const PlaneContactResult& frictionless) {
+    if (!newton_) newton_ = std::make_unique<fem::NewtonContactSolver>(mesh(), request_.material);
+    fem::NewtonContactOptions o = newton_options(force);
+    o.warm_start = &frictionless;
+    return fem::solve_friction_coupled(*newton_, body, direction, o, fem::SlidingFriction{});
   }
 
   const fem::TetMesh& mesh() const { return linear_ ? linear_->mesh() : newton_->mesh(); }
@@ -964,7 +968,7 @@ CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& a) {
   cmd->add_flag("--json", a.json, "print one JSON object");
   cmd->add_flag("--coupled-friction", a.coupled_friction,
                 "also solve torsion about the pressure centre with the friction loads deforming "
-                "the finger (plane; JSON key coupled_friction)");
+                "the finger (JSON key coupled_friction; curved --surface: the Newton solver)");
   cmd->add_flag("--limit-surface", a.limit_surface,
                 "also sample the limit surface (f_t1, f_t2, tau) over centres of rotation, fit "
                 "the ellipsoid, find the pure-torsion point (JSON key limit_surface)");
@@ -1015,7 +1019,8 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
       return kExitNotConverged;
     }
     if (r.coupled_friction) {
-      s.coupled = solver.coupled_torsion(plane, f, s.result);
+      s.coupled = curved ? solver.coupled_torsion(body, plane.normal, f, s.result)
+                         : solver.coupled_torsion(plane, f, s.result);
       if (!s.coupled->converged()) {
         fmt::print(err,
                    "softgrasp: contact: friction-coupled torsion did not converge at F = {:g} N: "

@@ -29,9 +29,15 @@ target_link_libraries(test_cli_contact_surface PRIVATE softgrasp_cli)
 # solver) and `--fixed-plane` for surface-file fingers (issue 3 items 4, 7).
 softgrasp_add_test(test_cli_contact_newton_surface contact_newton_surface_test.cpp)
 target_link_libraries(test_cli_contact_newton_surface PRIVATE softgrasp_cli)
+# `softgrasp contact --contact-method smoothed --surface sphere:R|cylinder:R` (issue 3 item 4).
+softgrasp_add_test(test_cli_contact_smoothed_surface contact_smoothed_surface_test.cpp)
+target_link_libraries(test_cli_contact_smoothed_surface PRIVATE softgrasp_cli)
 # `softgrasp contact --coupled-friction` through the Newton solver (neo-Hookean, ANP; issue 3).
 softgrasp_add_test(test_cli_contact_coupled contact_coupled_newton_test.cpp)
 target_link_libraries(test_cli_contact_coupled PRIVATE softgrasp_cli)
+# `softgrasp contact --coupled-friction --surface sphere:R|cylinder:R` (Newton, issue 3 item 4).
+softgrasp_add_test(test_cli_contact_coupled_surface contact_coupled_surface_test.cpp)
+target_link_libraries(test_cli_contact_coupled_surface PRIVATE softgrasp_cli)
 # `softgrasp thumb`: the human fingerpad data reader and option errors (issue 7).
 softgrasp_add_test(test_cli_thumb thumb_command_test.cpp)
 target_link_libraries(test_cli_thumb PRIVATE softgrasp_cli)

@@ -377,8 +377,6 @@ INSTANTIATE_TEST_SUITE_P(
                   "--material: must be linear or neo-hookean, got \"rubber\""},
         Rejection{"unknown_element", {"--element", "fbar"},
                   "--element: must be auto, linear-tet or anp (averaged nodal pressure), got \"fbar\""},
-        Rejection{"smoothed_on_curved_body", {"--contact-method", "smoothed", "--surface", "sphere:0.01"},
-                  "--contact-method: smoothed takes planes only"},
         Rejection{"unknown_method", {"--contact-method", "penalty"},
                   "--contact-method: must be active-set or smoothed, got \"penalty\""},
         Rejection{"zero_resolution", {"--resolution", "0"}, "--resolution: must be > 0 (m), got 0"},
@@ -454,12 +452,14 @@ TEST(CliContact, CoupledFrictionAndLimitSurfaceInTheJson) {
   EXPECT_TRUE(ls["pure_torsion"]["converged"].get<bool>());
   EXPECT_NEAR(ls["pure_torsion"]["torque"].get<double>() / j["max_torque"].get<double>(), 1.0,
               0.02);  // the COR with zero net force sits near the COP of a symmetric patch
-  // rejections: the coupled solve takes planes only and speaks JSON (Newton solver:
-  // contact_coupled_newton_test.cpp)
+  // rejections: the coupled solve takes the active set on curved bodies and speaks JSON
+  // (Newton solver: contact_coupled_newton_test.cpp, curved: contact_coupled_surface_test.cpp)
   const Outcome nh = run_cli(with(kSphere, {"--surface", "sphere:0.02", "--coupled-friction",
-                                            "--json"}));
+                                            "--contact-method", "smoothed", "--json"}));
   EXPECT_EQ(nh.status, kExitInvalidInput);
-  EXPECT_NE(nh.err.find("--coupled-friction: needs --surface plane"), std::string::npos)
+  EXPECT_NE(nh.err.find("--coupled-friction: with a curved --surface takes --contact-method "
+                        "active-set"),
+            std::string::npos)
       << nh.err;
   const Outcome nj = run_cli(with(kSphere, {"--limit-surface"}));
   EXPECT_EQ(nj.status, kExitInvalidInput);

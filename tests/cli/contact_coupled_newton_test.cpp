@@ -54,7 +54,7 @@ TEST(CliContactCoupledNewton, NeoHookeanTorsionAboutTheCop) {
             0.05 * c["frictionless_contact_radius"].get<double>());
 }
 
-TEST(CliContactCoupledNewton, AnpElementAndCurvedBodiesRejected) {
+TEST(CliContactCoupledNewton, AnpElement) {
   const auto anp = run_cli(with(kSphere, {"--element", "anp", "--resolution", "0.0005"}));
   ASSERT_EQ(anp.status, 0) << anp.err;
   const auto j = nlohmann::json::parse(anp.out);
@@ -62,12 +62,7 @@ TEST(CliContactCoupledNewton, AnpElementAndCurvedBodiesRejected) {
   EXPECT_EQ(j["coupled_friction"]["status"], "converged");
   const double tau0 = j["max_torque"].get<double>();
   EXPECT_NEAR(j["coupled_friction"]["max_torque"].get<double>(), tau0, 0.02 * tau0);
-  // friction coupling against a curved rigid body is not implemented: one clear line, exit 2
-  const auto curved =
-      run_cli(with(kSphere, {"--resolution", "0.0005", "--surface", "sphere:0.02"}));
-  EXPECT_EQ(curved.status, kExitInvalidInput);
-  EXPECT_NE(curved.err.find("--coupled-friction: needs --surface plane"), std::string::npos)
-      << curved.err;
+  // curved rigid bodies: contact_coupled_surface_test.cpp
 }
 
 }  // namespace

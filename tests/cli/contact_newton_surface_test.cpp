@@ -187,11 +187,9 @@ TEST(CliContactNewtonSurface, Rejections) {
       {{"contact", "--finger", "a.stl", "--fixed-plane", "0,0,0,0,0,1,nan"}, "--fixed-plane: "},
       {{"contact", "--finger", "a.stl"}, "or --fixed-plane X,Y,Z,NX,NY,NZ[,TOL]"},
       {{"contact", "--finger", "/nonexistent/a.stl", "--fixed-plane", "0,0,0,0,0,1"}, "--finger: "},
-      {{"contact", "--surface", "cylinder:0.01", "--contact-method", "smoothed"},
-       "--contact-method: smoothed takes planes only"},
       {{"contact", "--surface", "sphere:0.01", "--material", "neo-hookean", "--coupled-friction",
-        "--json"},
-       "--coupled-friction: needs --surface plane"},
+        "--contact-method", "smoothed", "--json"},
+       "--coupled-friction: with a curved --surface takes --contact-method active-set"},
   };
   for (const auto& [args, needle] : cases) {
     const auto r = run_cli(args);

@@ -97,8 +97,6 @@ TEST(CliContactSurface, Rejections) {
       {{"contact", "--surface", "cylinder:0.01:1,0"}, "--surface: must be three numbers"},
       {{"contact", "--surface", "cylinder:0.01:0,0,1", "--force", "0.01"},
        "the cylinder axis must not be along the contact normal"},
-      {{"contact", "--surface", "sphere:0.01", "--contact-method", "smoothed"},
-       "--contact-method: smoothed takes planes only"},
       {{"contact", "--core", "core.stl"}, "--core: only used with a surface --finger"},
       {{"contact", "--finger", "outer.stl"}, "--core: required with a surface --finger"},
       {{"contact", "--finger", "outer.step"}, "--finger: must be sphere, pad, a Gmsh mesh"},

@@ -33,11 +33,25 @@ softgrasp_add_test(test_fem_human tissue_press_test.cpp pressure_profile_test.cp
 softgrasp_add_test(test_fem_friction friction_coupled_test.cpp)
 # the same through the Newton solver (neo-Hookean, ANP): friction as a lagged dead load
 softgrasp_add_test(test_fem_friction_newton friction_coupled_newton_test.cpp)
+# the same against curved rigid bodies (ball, cylinder): per-node tangent planes
+softgrasp_add_test(test_fem_friction_surface friction_coupled_surface_test.cpp)
 softgrasp_add_test(test_fem_layers material_field_test.cpp)  # tissue layers (issue 7 item 2)
 softgrasp_add_test(test_fem_newton_hooks newton_hooks_test.cpp)
 # curved rigid bodies in the Newton (neo-Hookean / ANP) solver (issue 3 items 4, 8)
 softgrasp_add_test(test_fem_newton_surface newton_surface_test.cpp)
+# the smoothed eq. (7) against curved rigid bodies, checked against the active set (issue 3 item 4)
+softgrasp_add_test(test_fem_newton_surface_smoothed newton_surface_smoothed_test.cpp)
 # the skin layer as an option of the press experiment (TissuePressOptions::skin), gmsh thumb
 softgrasp_add_test(test_fem_tissue_layers tissue_layers_test.cpp)
 # Stiffness / tangent assembly through the per-mesh sparsity pattern (issue 3 item 9).
 softgrasp_add_test(test_fem_assembly assembly_test.cpp)
+# Half solves of the sparse factor for contact-node flexibilities (issue 3 item 9); the private
+# factorization header needs the library's CHOLMOD settings, as bench_fem does.
+softgrasp_add_test(test_fem_half_solve half_solve_test.cpp)
+target_include_directories(test_fem_half_solve PRIVATE ${PROJECT_SOURCE_DIR}/src)
+if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY AND SOFTGRASP_SUITESPARSECONFIG_LIBRARY)
+  target_compile_definitions(test_fem_half_solve PRIVATE SOFTGRASP_HAVE_CHOLMOD=1)
+  target_include_directories(test_fem_half_solve SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(test_fem_half_solve PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
+                        ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
+endif()

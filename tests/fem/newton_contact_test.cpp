@@ -129,10 +129,14 @@ TEST(FemNewtonContact, SmoothedAgreesWithActiveSet) {
   EXPECT_NEAR(smooth.approach / exact.approach, 1.0, 0.01);
   EXPECT_NEAR(smooth.patch.contact_radius / exact.patch.contact_radius, 1.0, 0.01);
   EXPECT_NEAR(smooth.patch.max_torque / exact.patch.max_torque, 1.0, 0.01);
-  // measured: 1e-5 agrees to < 1e-4; 1e-3 puts visible force on nodes just off the patch
-  // (a −1.8 %, τ_max −3.2 %): ε must be small against the approach
+  // measured: 1e-5 agrees to < 1e-5; 1e-3 (ε = (1e-3 δ)²) puts a little force on nodes just
+  // off the patch (a −0.04 %, τ_max −0.11 %): the smoothing error grows with ε and stays below
+  // 1 % at 1e-3
   ASSERT_EQ(rough.status, SolveStatus::kConverged);
-  EXPECT_LT(rough.patch.max_torque, 0.99 * exact.patch.max_torque);
+  EXPECT_LT(rough.patch.max_torque, (1.0 - 2e-4) * exact.patch.max_torque);
+  EXPECT_GT(rough.patch.max_torque, 0.99 * exact.patch.max_torque);
+  EXPECT_LT(std::abs(smooth.patch.max_torque - exact.patch.max_torque),
+            0.1 * std::abs(rough.patch.max_torque - exact.patch.max_torque));
 }
 
 TEST(FemNewtonContact, StatusesAndRejections) {

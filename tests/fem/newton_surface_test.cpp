@@ -308,10 +308,6 @@ TEST(FemNewtonSurface, RejectionsAndNonConvergence) {
                  {"approach_direction", "m·d = 0"});
   {
     NewtonContactOptions bad = no;
-    bad.method = ContactMethod::kSmoothed;
-    expect_invalid([&] { newton.solve(ball, kUp, bad); },
-                   {"NewtonContactOptions.method", "smoothed", "sphere", "active_set"});
-    bad = no;
     bad.normal_force = -1.0;
     expect_invalid([&] { newton.solve(ball, kUp, bad); }, {"normal_force", "-1"});
     bad = no;

@@ -7,11 +7,14 @@
 /// previous update's λ, deformed positions and COR, and the updates are iterated to a fixed point,
 /// each Newton solve warm-started from the previous one. At the fixed point the equations are
 /// those of LinearContactSolver::solve(plane, options, sliding) (for the linear material on
-/// linear tets the two agree to the solvers' tolerances).
+/// linear tets the two agree to the solvers' tolerances). Against a curved rigid body (ball,
+/// cylinder) the same fixed point runs on NewtonContactSolver::solve(surface, d, options), each
+/// node sliding in its own tangent plane (the second overload below).
 
 #include "softgrasp/fem/friction_coupled.hpp"
 #include "softgrasp/fem/neo_hookean.hpp"
 #include "softgrasp/fem/newton_contact.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
 
 namespace softgrasp::fem {
 
@@ -36,6 +39,34 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
                                              const NewtonContactOptions& options,
                                              const SlidingFriction& sliding);
 
+/// The same against a curved rigid body (a ball or cylinder, rigid_surface.hpp) moved by δ d
+/// toward the finger, d = `approach_direction`, through NewtonContactSolver::solve(surface, d,
+/// options): F = options.normal_force = Σλ_i (m_i·d), m_i the outward normal at node i's closest
+/// surface point, as in the frictionless curved solve. On a curved body:
+/// - *the contact plane* is the tangent plane at the COP's closest point of the displaced
+///   surface (the patch's plane, ContactPatch), with n_c the normal into the object there;
+/// - *rotation* (SlidingFriction::kRotation) is the finger turning by a positive angle about n_c
+///   through the COR; the COR (the prescribed one, or the COP for the maximum torsional friction)
+///   lies on the displaced surface: a prescribed COR is replaced by its closest surface point,
+///   and n_c is re-evaluated at the COR every update;
+/// - each contact node slides in its own tangent plane (normal m_i): v̂_i is the rigid motion's
+///   velocity at the deformed node, n_c × (x_i − COR) (rotation) or `direction` (translation),
+///   projected on that plane, then regularised (rotation, ε as on the plane) or normalised;
+/// - `force` = μ Σλ_i v̂_i (a 3-vector: the v̂_i lie in different planes), `torque` its moment
+///   about the axis n_c through the COP, Σ ((x_i − COP) × μλ_i v̂_i)·n_c;
+/// - `center_of_rotation` the final COR (on the displaced surface).
+/// The fixed point, its convergence report (updates, slip_change, load_change, status,
+/// residual) and the sticking-node pin are those of the plane overload. A RigidSurface::plane
+/// with d along its normal is handed to the plane overload (the same doubles; `contact_normal`
+/// filled); an oblique plane goes the curved way.
+/// @throws InvalidInput as the plane overload, on a bad surface or approach direction (as
+/// NewtonContactSolver::solve), on options.method kSmoothed against a ball or cylinder (not
+/// covered here), or on a translation `direction` along d (no component in the contact plane).
+FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const RigidSurface& body,
+                                             const Vec3& approach_direction,
+                                             const NewtonContactOptions& options,
+                                             const SlidingFriction& sliding);
+
 /// Independent check (a conservation law) of a Newton friction-coupled result: the internal
 /// forces are re-evaluated at its displacement (compute_body_response with `model` and the
 /// result's element), the reaction R at the fixed nodes is their sum there, and the whole
@@ -43,6 +74,15 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
 /// @throws InvalidInput when the result does not belong to the solver's mesh.
 double friction_coupled_force_balance(const NewtonContactSolver& solver,
                                       const FrictionCoupledResult& result, const Vec3& plane_normal,
+                                      double mu, MaterialModel model);
+
+/// The same for a result of the curved overload: m_i is recomputed from the geometry (the
+/// outward normal at node i's closest point of `surface` moved by the result's δ along
+/// `approach_direction`). Returns |Σ R + Σλ_i (m_i − μ v̂_i)| / Σλ.
+/// @throws InvalidInput on a bad surface or direction, or a result of another mesh.
+double friction_coupled_force_balance(const NewtonContactSolver& solver,
+                                      const FrictionCoupledResult& result,
+                                      const RigidSurface& surface, const Vec3& approach_direction,
                                       double mu, MaterialModel model);
 
 }  // namespace softgrasp::fem

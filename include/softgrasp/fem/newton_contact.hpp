@@ -23,9 +23,11 @@ enum class ContactMethod {
   /// search; λ_i is the nodal reaction; A ← {λ > 0} ∪ {g < 0} (primal–dual active set).
   kActiveSet,
   /// The paper's eq. (7), w(g, λ̃) = (g + λ̃)/2 − √(((g − λ̃)/2)² + ε) = 0 at every candidate
-  /// node, with λ̃_i = λ_i / k_i (k_i = mᵀK_ii m, so λ̃ is a length like g) and
-  /// ε = (smoothing · δ)², δ the current approach (frozen once it settles): every node then
-  /// satisfies g_i λ̃_i = (smoothing · δ)². A node is "in contact" when λ̃_i > g_i.
+  /// node, with λ̃_i = λ_i / k_i (k_i = mᵀK_ii m, so λ̃ is a length like g; against a ball or
+  /// cylinder m = the normal at the node's rest closest point and g the true gap φ) and
+  /// ε = (smoothing · δ)², δ the current approach (frozen once the force residual is below
+  /// 1e-3 F and δ has settled to 1e-3: docs/fem.md, "ε's scale ℓ"): every node then satisfies
+  /// g_i λ̃_i = (smoothing · δ)². A node is "in contact" when λ̃_i > g_i.
   kSmoothed,
 };
 
@@ -44,8 +46,8 @@ struct NewtonContactOptions {
   /// tets run at ν > 0.45.
   ElementKind element = ElementKind::kAuto;
   ContactMethod method = ContactMethod::kActiveSet;
-  /// eq. (7)'s ε = (smoothing · δ)², in (0, 0.1]. 1e-5 matches the active set to < 1e-4 on
-  /// the Hertz test; 1e-3 already lowers τ_max by 3 % (forces on nodes just off the patch).
+  /// eq. (7)'s ε = (smoothing · δ)², in (0, 0.1]. 1e-5 matches the active set to < 1e-5 on
+  /// the Hertz test; 1e-3 lowers τ_max by 0.1 % (forces on nodes just off the patch).
   double smoothing = 1e-5;
   /// The force is applied in this many equal increments, each solved from the previous one
   /// (≥ 1; large neo-Hookean loads from rest need a few).
@@ -120,9 +122,13 @@ class NewtonContactSolver {
   /// the closest point), `gap` the true φ, `linearizations` the Newton iterations of the curved
   /// loop (each re-linearises the surface), the patch is measured in the tangent plane of the
   /// displaced surface at the COP with e_z = τ_max/(μF).
+  ///
+  /// Smoothed (options.method kSmoothed): eq. (7) at every candidate on the true gap
+  /// g_i = φ(X_i + u_i − δ d) with the ε scaling of the plane solve (the same load step, shared),
+  /// unknowns u, δ and λ; the Newton matrix includes the curvature term −λ_i ∇²φ_i (as the
+  /// active set, once the force residual is < 1e-2 F). "In contact": λ̃_i > g_i.
   /// @throws InvalidInput on the options of the plane solve, a bad surface (validate), a
-  /// non-finite or zero approach direction, a plane whose normal is not toward d (m·d ≤ 0), or
-  /// method kSmoothed against a ball or cylinder (not implemented: use kActiveSet).
+  /// non-finite or zero approach direction, or a plane whose normal is not toward d (m·d ≤ 0).
   PlaneContactResult solve(const RigidSurface& surface, const Vec3& approach_direction,
                            const NewtonContactOptions& options);
 

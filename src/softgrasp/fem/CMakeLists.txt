@@ -19,6 +19,7 @@ target_sources(softgrasp PRIVATE
   pressure_profile.cpp
   rigid_surface.cpp
   surface_contact.cpp
+  sparse_cholesky.cpp
   sphere_fingertip.cpp
   surface_capping.cpp
   tet_mesh.cpp
@@ -38,6 +39,13 @@ if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY AND SOFTGRASP_SUI
   target_include_directories(softgrasp SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
   target_link_libraries(softgrasp PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
                         ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
+  # the BLAS under CHOLMOD (OpenBLAS, libopenblas-dev) for the half solves' dense kernels
+  # (sparse_cholesky.cpp); without it they run on Eigen's
+  find_library(SOFTGRASP_BLAS_LIBRARY blas)
+  if(SOFTGRASP_BLAS_LIBRARY)
+    target_compile_definitions(softgrasp PRIVATE SOFTGRASP_HAVE_BLAS=1)
+    target_link_libraries(softgrasp PRIVATE ${SOFTGRASP_BLAS_LIBRARY})
+  endif()
 else()
   message(STATUS "softgrasp FEM: CHOLMOD not found, using Eigen's SimplicialLDLT")
 endif()

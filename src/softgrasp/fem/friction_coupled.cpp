@@ -102,24 +102,18 @@ FrictionCoupledResult LinearContactSolver::solve(const RigidPlane& plane,
       ++result.iterations;
       std::vector<int> nodes;
       for (int c : active) nodes.push_back(s.candidates[static_cast<std::size_t>(c)]);
-      s.ensure_blocks(nodes, &result.linear_solves);
+      s.ensure_unit_loads(nodes, &result.linear_solves);
       const auto na = static_cast<Eigen::Index>(active.size());
       Eigen::MatrixXd M = Eigen::MatrixXd::Zero(na + 1, na + 1);
       Eigen::VectorXd rhs(na + 1);
-      // response of every candidate's normal gap to the load w_b of active node b
-      Eigen::MatrixXd response(static_cast<Eigen::Index>(nc), na);
+      // G̃_ab = mᵀ K⁻¹_ab w_b: the normal gap of active node a under the load w_b = m − μ v̂_b
       for (Eigen::Index b = 0; b < na; ++b) {
         const auto cb = static_cast<std::size_t>(active[static_cast<std::size_t>(b)]);
-        const Eigen::MatrixXd& block = s.blocks.at(nodes[static_cast<std::size_t>(b)]);
         const Vec3 w = m - mu * vhat[cb];
-        for (std::size_t i = 0; i < nc; ++i) {
-          const auto row = static_cast<Eigen::Index>(3 * i);
-          response(static_cast<Eigen::Index>(i), b) = m.dot(block.middleRows<3>(row) * w);
-        }
-      }
-      for (Eigen::Index b = 0; b < na; ++b) {
         for (Eigen::Index a = 0; a < na; ++a) {
-          M(a, b) = response(active[static_cast<std::size_t>(a)], b);
+          M(a, b) = m.dot(s.unit_flexibility(nodes[static_cast<std::size_t>(a)],
+                                             nodes[static_cast<std::size_t>(b)]) *
+                          w);
         }
         M(b, na) = -1.0;
         M(na, b) = 1.0;
@@ -135,7 +129,17 @@ FrictionCoupledResult LinearContactSolver::solve(const RigidPlane& plane,
       lambda_active = x.head(na);
       solved_set = active;
       delta = x(na);
-      const Eigen::VectorXd g = (d.array() - delta).matrix() + response * lambda_active;
+      // every candidate's normal gap under the loads λ_b w_b: one backward half solve
+      PointMatrix loads(na, 3);
+      for (Eigen::Index b = 0; b < na; ++b) {
+        const auto cb = static_cast<std::size_t>(active[static_cast<std::size_t>(b)]);
+        loads.row(b) = (lambda_active(b) * (m - mu * vhat[cb])).transpose();
+      }
+      const Eigen::VectorXd u = s.candidate_displacement(nodes, loads, &result.linear_solves);
+      Eigen::VectorXd g = (d.array() - delta).matrix();
+      for (std::size_t i = 0; i < nc; ++i) {
+        g(static_cast<Eigen::Index>(i)) += m.dot(u.segment<3>(3 * static_cast<Eigen::Index>(i)));
+      }
       const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
       std::vector<int> next = next_active_set(active, lambda_active, g, gap_tol, cautious);
       if (next == active) {

@@ -3,7 +3,8 @@
 // shared by LinearContactSolver's (friction_coupled.cpp) and the Newton one
 // (friction_coupled_newton.cpp). Positions are indexed by whatever the caller uses (candidate
 // index, node id); a "solved set" lists the indices that carry λ, with λ_b = lambda(b) for
-// solved[b].
+// solved[b]. The rigid body is a plane (both solvers) or a curved RigidSurface (the Newton
+// solver): on a curved body each node's slip lies in its own tangent plane.
 
 #include <fmt/format.h>
 
@@ -16,14 +17,14 @@
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/core/types.hpp"
 #include "softgrasp/fem/friction_coupled.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
 #include "softgrasp/fem/tet_mesh.hpp"
 
 namespace softgrasp::fem::internal {
 
-// Pressure centre Σλ_b x_b / Σλ_b over the solved set, projected on the plane displaced by δ.
-inline Vec3 coupled_pressure_center(const std::vector<Vec3>& positions,
-                                    const std::vector<int>& solved, const Eigen::VectorXd& lambda,
-                                    const Vec3& m, const Vec3& plane_point, double delta) {
+// The λ-weighted mean Σλ_b x_b / Σλ_b of the solved set's positions (not yet on the surface).
+inline Vec3 pressure_mean(const std::vector<Vec3>& positions, const std::vector<int>& solved,
+                          const Eigen::VectorXd& lambda) {
   Vec3 c = Vec3::Zero();
   double total = 0.0;
   for (std::size_t b = 0; b < solved.size(); ++b) {
@@ -32,11 +33,26 @@ inline Vec3 coupled_pressure_center(const std::vector<Vec3>& positions,
     total += lam;
   }
   c /= total;
-  return c - (m.dot(c - plane_point) - delta) * m;
+  return c;
+}
+
+// The closest point (and outward normal) of a rigid surface moved by δ d to x, as the patch
+// measures see it (contact_patch_internal.hpp, displaced_surface_geometry).
+inline SurfacePoint displaced_surface_point(const RigidSurface& body, const Vec3& d, double delta,
+                                            const Vec3& x) {
+  SurfacePoint sp = closest_surface_point(body, x - delta * d, d);
+  sp.point += delta * d;
+  return sp;
 }
 
 // The fixed point's state: the sliding motion, the COR (with the sticking-node pin) and the
 // regularisation length ε = regularization × patch size (see SlidingFriction).
+//
+// On a curved body (the second constructor) the positions' surface points are the closest
+// points of the body moved by δ d; the rotation is about n_c, the normal into the object at the
+// COR's closest surface point (the COR lies on the displaced surface), and a node's slip is the
+// rigid motion's velocity at its deformed position projected on its own tangent plane (normal
+// m_i at its closest surface point), regularised with its tangential length as on the plane.
 class SlipIteration {
  public:
   // m: the plane's unit outward normal; patch_size: the frictionless patch's extent from its
@@ -51,9 +67,27 @@ class SlipIteration {
     }
   }
 
+  // A curved rigid body (validated) moved by δ d (d unit) toward the finger; the COR starts at
+  // `frictionless_cop` (on the displaced surface) or at the given COR's closest surface point.
+  SlipIteration(const SlidingFriction& sliding, const RigidSurface& body, const Vec3& d,
+                double patch_size, const Vec3& frictionless_cop, double delta)
+      : sliding_(sliding),
+        patch_size_(patch_size),
+        curved_(true),
+        body_(body),
+        d_(d),
+        delta_(delta) {
+    if (rotation()) {
+      cor_ = sliding.center_at_pressure_center ? frictionless_cop
+                                               : surface_point(sliding.center_of_rotation).point;
+      n_ = -surface_point(cor_).normal;
+    }
+  }
+
   // The finger's in-plane sliding direction at a deformed position for the current COR;
   // rotation: regularised v/√(|v|² + ε²) (zero at the COR), translation: unit.
   Vec3 slip(const Vec3& position) const {
+    if (curved_) return curved_slip(position);
     Vec3 v;
     if (rotation()) {
       const Vec3 r = position - cor_;
@@ -70,15 +104,22 @@ class SlipIteration {
     return Vec3(x - (m_.dot(x - plane_point_) - delta) * m_);
   }
 
+  // The unit normal into the object at x's surface point: −m on a plane; on a curved body
+  // −m(x) at x's closest point of the displaced surface (the contact normal at the COP).
+  Vec3 normal_into_object(const Vec3& x) const {
+    return curved_ ? Vec3(-surface_point(x).normal) : n_;
+  }
+
   // After a solve: moves the COR to the COP of the solved set (or to the pinned node; or keeps
   // the prescribed COR on the displaced plane) and records center_residual. Returns the COR's
   // displacement (m). When some slip flipped in two updates in a row (record_slip_change), the
   // COR ↔ COP map jumps across a node: that node sticks and the COR is pinned to it for good.
   double update_center(const std::vector<Vec3>& positions, const std::vector<int>& solved,
                        const Eigen::VectorXd& lambda, double delta) {
+    delta_ = delta;
     const Vec3 previous = cor_;
     if (rotation() && sliding_.center_at_pressure_center) {
-      const Vec3 cop = coupled_pressure_center(positions, solved, lambda, m_, plane_point_, delta);
+      const Vec3 cop = on_surface(pressure_mean(positions, solved, lambda), delta);
       if (pinned_ < 0 && flips_ >= 2) {
         const Vec3 middle = 0.5 * (cop + cor_);
         double best = std::numeric_limits<double>::infinity();
@@ -90,12 +131,12 @@ class SlipIteration {
           }
         }
       }
-      cor_ = pinned_ >= 0 ? project_on_plane(positions[static_cast<std::size_t>(pinned_)], delta)
-                          : cop;
+      cor_ = pinned_ >= 0 ? on_surface(positions[static_cast<std::size_t>(pinned_)], delta) : cop;
       center_residual_ = (cop - cor_).norm() / patch_size_;
     } else if (rotation()) {
-      cor_ = project_on_plane(sliding_.center_of_rotation, delta);
+      cor_ = on_surface(sliding_.center_of_rotation, delta);
     }
+    if (curved_ && rotation()) n_ = -surface_point(cor_).normal;
     return (cor_ - previous).norm();
   }
 
@@ -114,11 +155,39 @@ class SlipIteration {
  private:
   bool rotation() const { return sliding_.kind == SlidingFriction::Kind::kRotation; }
 
+  // curved: the closest point of the body displaced by the current δ
+  SurfacePoint surface_point(const Vec3& x) const {
+    return displaced_surface_point(body_, d_, delta_, x);
+  }
+
+  // x on the displaced plane or (curved) x's closest point of the displaced body
+  Vec3 on_surface(const Vec3& x, double delta) const {
+    return curved_ ? surface_point(x).point : project_on_plane(x, delta);
+  }
+
+  // curved: the rigid motion's velocity at the position, on the node's own tangent plane
+  Vec3 curved_slip(const Vec3& position) const {
+    const Vec3 mi = surface_point(position).normal;
+    Vec3 v = rotation() ? Vec3(n_.cross(position - cor_)) : sliding_.direction;
+    v -= mi.dot(v) * mi;
+    if (!rotation()) {
+      const double length = v.norm();
+      return length > 0.0 ? Vec3(v / length) : Vec3::Zero();
+    }
+    const double eps = sliding_.regularization * patch_size_;
+    const double length2 = v.squaredNorm() + eps * eps;
+    return length2 > 0.0 ? Vec3(v / std::sqrt(length2)) : Vec3::Zero();
+  }
+
   SlidingFriction sliding_;
-  Vec3 m_;
-  Vec3 n_;  // into the object (REFERENCES §1)
-  Vec3 plane_point_;
+  Vec3 m_ = Vec3::UnitZ();
+  Vec3 n_ = -Vec3::UnitZ();  // into the object (REFERENCES §1); curved: at the COR
+  Vec3 plane_point_ = Vec3::Zero();
   double patch_size_;
+  bool curved_ = false;
+  RigidSurface body_;  // curved only
+  Vec3 d_ = Vec3::UnitZ();
+  double delta_ = 0.0;  // curved: the body's current approach
   Vec3 cor_ = Vec3::Zero();
   int pinned_ = -1;
   int flips_ = 0;  // consecutive updates in which some slip direction flipped
@@ -162,21 +231,31 @@ inline Eigen::VectorXd coupled_displacement(const TetMesh& mesh,
   return u;
 }
 
-// The whole finger's balance |Σ R + Σλ_i (m − μ v̂_i)| / Σλ, the reaction R at the fixed nodes
-// being the internal forces there (3N, evaluated at the result's displacement).
-inline double coupled_force_balance(const TetMesh& mesh, const FrictionCoupledResult& result,
-                                    const Vec3& m, double mu,
-                                    const Eigen::VectorXd& internal_force) {
+// The whole finger's balance |Σ R + Σλ_i (m_i − μ v̂_i)| / Σλ, the reaction R at the fixed nodes
+// being the internal forces there (3N, evaluated at the result's displacement); m_i =
+// normal_of(i), the unit outward normal of the rigid body at node i.
+template <class NormalOf>
+inline double coupled_force_balance_with(const TetMesh& mesh, const FrictionCoupledResult& result,
+                                         NormalOf normal_of, double mu,
+                                         const Eigen::VectorXd& internal_force) {
   Vec3 reaction = Vec3::Zero();
   Vec3 load = Vec3::Zero();
   double total = 0.0;
   for (Eigen::Index i = 0; i < mesh.num_nodes(); ++i) {
     const double lam = result.contact.traction(i);
-    load += lam * (m - mu * result.slip_direction.row(i).transpose());
+    load += lam * (normal_of(i) - mu * result.slip_direction.row(i).transpose());
     total += lam;
     if (mesh.is_fixed(static_cast<int>(i))) reaction += internal_force.segment<3>(3 * i);
   }
   return (reaction + load).norm() / std::max(total, 1e-300);
+}
+
+// The plane: m_i = m.
+inline double coupled_force_balance(const TetMesh& mesh, const FrictionCoupledResult& result,
+                                    const Vec3& m, double mu,
+                                    const Eigen::VectorXd& internal_force) {
+  return coupled_force_balance_with(
+      mesh, result, [&m](Eigen::Index) -> const Vec3& { return m; }, mu, internal_force);
 }
 
 }  // namespace softgrasp::fem::internal

@@ -11,6 +11,7 @@
 #include "friction_coupled_internal.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/material_field.hpp"
+#include "softgrasp/fem/rigid_surface.hpp"
 
 namespace softgrasp::fem {
 
@@ -38,23 +39,28 @@ void deformed_positions(const TetMesh& mesh, const PlaneContactResult& r,
   }
 }
 
-}  // namespace
-
-FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const RigidPlane& plane,
-                                             const NewtonContactOptions& options,
-                                             const SlidingFriction& sliding) {
-  validate(sliding);
+void check_no_external_load(const NewtonContactOptions& options) {
   if (options.external_load.size() > 0) {
     throw InvalidInput(fmt::format(
         "NewtonContactOptions.external_load: must be empty for solve_friction_coupled (it carries "
         "the friction loads), got {} x {}",
         options.external_load.rows(), options.external_load.cols()));
   }
+}
+
+// The fixed point of both overloads. `solve(o)` solves against the rigid body with options o
+// (the frictionless start when o.external_load is empty); `make_iteration(base, patch_size)`
+// builds the slip iteration of that body from the frictionless solve `base`.
+template <class Solve, class MakeIteration>
+FrictionCoupledResult coupled_fixed_point(NewtonContactSolver& solver,
+                                          const NewtonContactOptions& options,
+                                          const SlidingFriction& sliding, Solve solve,
+                                          MakeIteration make_iteration) {
   const auto t0 = std::chrono::steady_clock::now();
   const TetMesh& mesh = solver.mesh();
   const Eigen::Index num_nodes = mesh.num_nodes();
   FrictionCoupledResult out;
-  out.contact = solver.solve(plane, options);  // the frictionless start; validates the rest
+  out.contact = solve(options);  // the frictionless start; validates the rest
   out.slip_direction = PointMatrix::Zero(num_nodes, 3);
   if (out.contact.status != SolveStatus::kConverged) return out;
   const PlaneContactResult base = out.contact;
@@ -63,8 +69,6 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
 
   const double mu = options.friction_coefficient;
   const double F = options.normal_force;
-  const Vec3 m = plane.normal.normalized();
-  const Vec3 n = -m;  // into the object (REFERENCES §1)
   const Vec3 lo = mesh.nodes().colwise().minCoeff().transpose();
   const Vec3 hi = mesh.nodes().colwise().maxCoeff().transpose();
 
@@ -75,8 +79,7 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
   contact_set(base, &solved, &lambda);
   const double patch_size = internal::patch_extent(positions, base.patch.nodes,
                                                    base.patch.pressure_center, (hi - lo).norm());
-  internal::SlipIteration iteration(sliding, m, plane.point, patch_size, base.patch.pressure_center,
-                                    base.approach);
+  internal::SlipIteration iteration = make_iteration(base, patch_size);
   std::vector<Vec3> vhat(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) vhat[i] = iteration.slip(positions[i]);
 
@@ -97,7 +100,7 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
     }
     o.external_load = load;
     o.warm_start = &previous;
-    PlaneContactResult current = solver.solve(plane, o);
+    PlaneContactResult current = solve(o);
     iterations += current.iterations;
     linear_solves += current.linear_solves;
     if (current.status != SolveStatus::kConverged) {
@@ -148,6 +151,8 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
   } else {
     result.residual += out.load_change;
     const Vec3& cop = result.patch.pressure_center;
+    // the torque axis: the normal into the object at the COP (on a plane −m)
+    const Vec3 n = iteration.normal_into_object(cop);
     out.pressure_center_shift = (cop - base.patch.pressure_center).norm();
     out.center_of_rotation = iteration.center();
     out.sticking_node = iteration.pinned();  // indices are node ids here
@@ -163,9 +168,75 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
   return out;
 }
 
-double friction_coupled_force_balance(const NewtonContactSolver& solver,
-                                      const FrictionCoupledResult& result, const Vec3& plane_normal,
-                                      double mu, MaterialModel model) {
+}  // namespace
+
+FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const RigidPlane& plane,
+                                             const NewtonContactOptions& options,
+                                             const SlidingFriction& sliding) {
+  validate(sliding);
+  check_no_external_load(options);
+  const Vec3 m = plane.normal.normalized();
+  return coupled_fixed_point(
+      solver, options, sliding,
+      [&](const NewtonContactOptions& o) { return solver.solve(plane, o); },
+      [&](const PlaneContactResult& base, double patch_size) {
+        return internal::SlipIteration(sliding, m, plane.point, patch_size,
+                                       base.patch.pressure_center, base.approach);
+      });
+}
+
+FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const RigidSurface& body,
+                                             const Vec3& approach_direction,
+                                             const NewtonContactOptions& options,
+                                             const SlidingFriction& sliding) {
+  validate(sliding);
+  check_no_external_load(options);
+  validate(body, "RigidSurface");
+  if (!approach_direction.allFinite() || !(approach_direction.norm() > 0.0)) {
+    throw InvalidInput(fmt::format(
+        "solve_friction_coupled: approach_direction: must be finite and non-zero, got ({}, {}, "
+        "{})",
+        approach_direction.x(), approach_direction.y(), approach_direction.z()));
+  }
+  const Vec3 d = approach_direction.normalized();
+  if (body.shape == RigidSurfaceShape::kPlane && body.direction.normalized().dot(d) == 1.0) {
+    // the plane overload (NewtonContactSolver::solve delegates the same way): the same doubles
+    FrictionCoupledResult out =
+        solve_friction_coupled(solver, RigidPlane{body.point, body.direction}, options, sliding);
+    out.contact.contact_normal = PointMatrix(solver.mesh().num_nodes(), 3);
+    out.contact.contact_normal.rowwise() = body.direction.normalized().transpose();
+    return out;
+  }
+  if (options.method == ContactMethod::kSmoothed) {
+    throw InvalidInput(fmt::format(
+        "NewtonContactOptions.method: solve_friction_coupled against a {} takes active_set only "
+        "(not tested with smoothed), got smoothed",
+        to_string(body.shape)));
+  }
+  if (sliding.kind == SlidingFriction::Kind::kTranslation) {
+    const Vec3& t = sliding.direction;
+    if ((t - d.dot(t) * d).norm() <= 1e-9 * t.norm()) {
+      throw InvalidInput(fmt::format(
+          "SlidingFriction.direction: must have a component across the approach direction (the "
+          "contact plane), got ({}, {}, {}) along d = ({}, {}, {})",
+          t.x(), t.y(), t.z(), d.x(), d.y(), d.z()));
+    }
+  }
+  return coupled_fixed_point(
+      solver, options, sliding,
+      [&](const NewtonContactOptions& o) { return solver.solve(body, d, o); },
+      [&](const PlaneContactResult& base, double patch_size) {
+        return internal::SlipIteration(sliding, body, d, patch_size, base.patch.pressure_center,
+                                       base.approach);
+      });
+}
+
+namespace {
+
+// The internal forces f_int(u) of a coupled result's displacement.
+// @throws InvalidInput if u inverts a tet.
+Eigen::VectorXd coupled_internal_forces(const NewtonContactSolver& solver,
+                                        const FrictionCoupledResult& result, MaterialModel model) {
   const TetMesh& mesh = solver.mesh();
   const Eigen::VectorXd u = internal::coupled_displacement(mesh, result);
   const BodyResponse body =
@@ -174,7 +245,43 @@ double friction_coupled_force_balance(const NewtonContactSolver& solver,
     throw InvalidInput(fmt::format(
         "friction_coupled_force_balance: the displacement inverts tet {}", body.inverted_tet));
   }
-  return internal::coupled_force_balance(mesh, result, plane_normal.normalized(), mu, body.force);
+  return body.force;
+}
+
+}  // namespace
+
+double friction_coupled_force_balance(const NewtonContactSolver& solver,
+                                      const FrictionCoupledResult& result, const Vec3& plane_normal,
+                                      double mu, MaterialModel model) {
+  return internal::coupled_force_balance(solver.mesh(), result, plane_normal.normalized(), mu,
+                                         coupled_internal_forces(solver, result, model));
+}
+
+double friction_coupled_force_balance(const NewtonContactSolver& solver,
+                                      const FrictionCoupledResult& result,
+                                      const RigidSurface& surface, const Vec3& approach_direction,
+                                      double mu, MaterialModel model) {
+  validate(surface, "RigidSurface");
+  if (!approach_direction.allFinite() || !(approach_direction.norm() > 0.0)) {
+    throw InvalidInput(fmt::format(
+        "friction_coupled_force_balance: approach_direction: must be finite and non-zero, got "
+        "({}, {}, {})",
+        approach_direction.x(), approach_direction.y(), approach_direction.z()));
+  }
+  const TetMesh& mesh = solver.mesh();
+  const Eigen::VectorXd internal_forces = coupled_internal_forces(solver, result, model);
+  const Eigen::VectorXd u = internal::coupled_displacement(mesh, result);
+  // m_i recomputed from the geometry: the normal at the node's closest point of the body moved
+  // by δ d
+  const Vec3 d = approach_direction.normalized();
+  const double delta = result.contact.approach;
+  return internal::coupled_force_balance_with(
+      mesh, result,
+      [&](Eigen::Index i) {
+        const Vec3 x = mesh.nodes().row(i).transpose() + u.segment<3>(3 * i);
+        return internal::displaced_surface_point(surface, d, delta, x).normal;
+      },
+      mu, internal_forces);
 }
 
 }  // namespace softgrasp::fem

@@ -6,12 +6,12 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "softgrasp/fem/material_field.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
+#include "half_solved_loads.hpp"
 #include "sparse_cholesky.hpp"
 
 namespace softgrasp::fem {
@@ -28,29 +28,27 @@ struct LinearContactSolver::Impl {
   std::vector<int> candidates;     // non-fixed boundary nodes
   std::vector<int> candidate_pos;  // per node: position in candidates, or −1
   double length_scale = 0.0;       // bounding-box diagonal (m)
-  // flexibility columns for the plane normal `cached_normal`: column j holds m·u_i at every
-  // candidate i for a unit force m at candidate node j (G_ij, m/N; symmetric by reciprocity)
+  // flexibility for the plane normal `cached_normal`: the loads m e_j of every node j met so
+  // far, half-solved (G_ij = mᵀ K⁻¹_ij m, m/N; symmetric by reciprocity)
   Vec3 cached_normal = Vec3::Zero();
-  std::unordered_map<int, Eigen::VectorXd> columns;
-  // flexibility blocks for per-node normals (curved surfaces): block j (3·#candidates × 3) holds
-  // the displacements of every candidate for unit forces e_x, e_y, e_z at candidate node j
-  // (K⁻¹ restricted to candidate DoFs, m/N); independent of any normal, so never invalidated
-  std::unordered_map<int, Eigen::MatrixXd> blocks;
+  internal::HalfSolvedLoads normal_loads;
+  // the loads e_x, e_y, e_z of every node met so far by a curved-surface or friction-coupled
+  // solve, half-solved (three consecutive columns per node; G = K⁻¹ restricted to those DoFs,
+  // m/N); independent of any normal, so never invalidated
+  internal::HalfSolvedLoads unit_loads;
+  bool unit_loads_ready = false;
 
   // Assembles and factorizes K of a validated field (plane_contact.cpp).
   // @throws InvalidInput if the mesh has no fixed nodes.
   Impl(TetMesh m, MaterialField f);
 
-  // Right-hand sides per batched solve, in units of `width` columns: as many as fit in 2²⁴
-  // doubles (128 MiB) of right-hand side, at least 64 columns; CHOLMOD solves a dense block with
-  // BLAS-3 per supernode, so fewer, wider blocks cost less per column.
+  // Right-hand sides per batched half solve, in units of `width` columns: as many as fit in 2²⁴
+  // doubles (128 MiB) of full-height right-hand side, at least 64 columns; a dense block is
+  // solved with BLAS-3 per supernode, so fewer, wider blocks cost less per column.
   std::size_t solve_batch(std::size_t width) const {
     const auto rows = static_cast<std::size_t>(std::max<Eigen::Index>(num_free, 1));
     return std::max<std::size_t>(64 / width, (std::size_t{1} << 24) / (rows * width));
   }
-
-  // Solves K_ff w = f_f for a set of global load vectors given as free-DoF columns.
-  Eigen::MatrixXd solve_free(const Eigen::MatrixXd& rhs) const { return cholesky.solve(rhs); }
 
   // Fills result->equilibrium_residual (‖K_ff u_f − f_f‖/‖f_f‖ through the full K; fixed DoFs
   // carry u = 0) and result->residual (max |min(λ_i/F, g_i/|δ|)| over candidates: the
@@ -94,40 +92,104 @@ struct LinearContactSolver::Impl {
     }
   }
 
-  // Computes the missing flexibility blocks of `nodes` (3 solves each, batched).
-  void ensure_blocks(const std::vector<int>& nodes, int* solves);
+  // Half-solves the unit loads of the `nodes` not met yet (batched).
+  void ensure_unit_loads(const std::vector<int>& nodes, int* solves) {
+    if (!unit_loads_ready) {
+      unit_loads.reset(num_free);
+      unit_loads_ready = true;
+    }
+    std::vector<int> missing;
+    for (int j : nodes) {
+      if (!unit_loads.contains(j)) missing.push_back(j);
+    }
+    const std::size_t kBatch = solve_batch(3);
+    for (std::size_t start = 0; start < missing.size(); start += kBatch) {
+      const std::size_t count = std::min(kBatch, missing.size() - start);
+      const std::vector<int> keys(missing.begin() + static_cast<std::ptrdiff_t>(start),
+                                  missing.begin() + static_cast<std::ptrdiff_t>(start + count));
+      std::vector<internal::SparseCholesky::SparseRhs> rhs(3 * count);
+      for (std::size_t c = 0; c < count; ++c) {
+        for (int k = 0; k < 3; ++k) {
+          const int f = free_index[static_cast<std::size_t>(3 * keys[c] + k)];
+          if (f >= 0) rhs[3 * c + static_cast<std::size_t>(k)].emplace_back(f, 1.0);
+        }
+      }
+      unit_loads.add(cholesky, keys, 3, rhs);
+      *solves += static_cast<int>(3 * count);
+    }
+  }
 
+  // K⁻¹_ab (3×3, m/N) of two nodes met by ensure_unit_loads.
+  Eigen::Matrix3d unit_flexibility(int a, int b) const {
+    return unit_loads.gram().block<3, 3>(unit_loads.column(a), unit_loads.column(b));
+  }
+
+  // Displacements (3 per candidate) under the nodal forces loads.row(b) at nodes[b] (met by
+  // ensure_unit_loads): one backward half solve.
+  Eigen::VectorXd candidate_displacement(const std::vector<int>& nodes, const PointMatrix& loads,
+                                         int* solves) const {
+    std::vector<Eigen::Index> columns;
+    Eigen::VectorXd coefficients(3 * static_cast<Eigen::Index>(nodes.size()));
+    for (std::size_t b = 0; b < nodes.size(); ++b) {
+      for (int k = 0; k < 3; ++k) {
+        columns.push_back(unit_loads.column(nodes[b]) + k);
+        coefficients(3 * static_cast<Eigen::Index>(b) + k) = loads(static_cast<Eigen::Index>(b), k);
+      }
+    }
+    const Eigen::VectorXd w = unit_loads.solve_combination(cholesky, columns, coefficients);
+    ++*solves;
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(candidates.size()));
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const int f = free_index[static_cast<std::size_t>(3 * candidates[i] + k)];
+        if (f >= 0) out(3 * static_cast<Eigen::Index>(i) + k) = w(f);
+      }
+    }
+    return out;
+  }
+
+  // Half-solves the normal loads of the `nodes` not met yet (batched).
   void ensure_columns(const std::vector<int>& nodes, const Vec3& m, int* solves) {
     std::vector<int> missing;
     for (int j : nodes) {
-      if (columns.find(j) == columns.end()) missing.push_back(j);
+      if (!normal_loads.contains(j)) missing.push_back(j);
     }
     const std::size_t kBatch = solve_batch(1);
     for (std::size_t start = 0; start < missing.size(); start += kBatch) {
       const std::size_t count = std::min(kBatch, missing.size() - start);
-      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(num_free, static_cast<Eigen::Index>(count));
+      const std::vector<int> keys(missing.begin() + static_cast<std::ptrdiff_t>(start),
+                                  missing.begin() + static_cast<std::ptrdiff_t>(start + count));
+      std::vector<internal::SparseCholesky::SparseRhs> rhs(count);
       for (std::size_t c = 0; c < count; ++c) {
-        const int j = missing[start + c];
         for (int k = 0; k < 3; ++k) {
-          const int f = free_index[static_cast<std::size_t>(3 * j + k)];
-          if (f >= 0) rhs(f, static_cast<Eigen::Index>(c)) = m(k);
+          const int f = free_index[static_cast<std::size_t>(3 * keys[c] + k)];
+          if (f >= 0 && m(k) != 0.0) rhs[c].emplace_back(f, m(k));
         }
       }
-      const Eigen::MatrixXd w = solve_free(rhs);
+      normal_loads.add(cholesky, keys, 1, rhs);
       *solves += static_cast<int>(count);
-      for (std::size_t c = 0; c < count; ++c) {
-        Eigen::VectorXd col(static_cast<Eigen::Index>(candidates.size()));
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-          double v = 0.0;
-          for (int k = 0; k < 3; ++k) {
-            const int f = free_index[static_cast<std::size_t>(3 * candidates[i] + k)];
-            if (f >= 0) v += m(k) * w(f, static_cast<Eigen::Index>(c));
-          }
-          col(static_cast<Eigen::Index>(i)) = v;
-        }
-        columns.emplace(missing[start + c], std::move(col));
-      }
     }
+  }
+
+  // The normal displacements m·u_i of every candidate under the loads Σ_b λ_b m e_{nodes_b}
+  // (nodes met by ensure_columns): one backward half solve.
+  Eigen::VectorXd candidate_normal_displacement(const std::vector<int>& nodes,
+                                                const Eigen::VectorXd& lambda, const Vec3& m,
+                                                int* solves) const {
+    std::vector<Eigen::Index> columns;
+    for (int j : nodes) columns.push_back(normal_loads.column(j));
+    const Eigen::VectorXd w = normal_loads.solve_combination(cholesky, columns, lambda);
+    ++*solves;
+    Eigen::VectorXd out(static_cast<Eigen::Index>(candidates.size()));
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      double v = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const int f = free_index[static_cast<std::size_t>(3 * candidates[i] + k)];
+        if (f >= 0) v += m(k) * w(f);
+      }
+      out(static_cast<Eigen::Index>(i)) = v;
+    }
+    return out;
   }
 };
 

@@ -138,16 +138,6 @@ Eigen::SparseMatrix<double> lower(const Eigen::SparseMatrix<double>& A) {
   return A.triangularView<Eigen::Lower>();
 }
 
-struct Smooth {
-  double w, wg, wl;
-};
-// eq. (7): w = (g + l)/2 − √(((g − l)/2)² + ε) and its partial derivatives
-Smooth smoothed(double g, double l, double eps) {
-  const double h = 0.5 * (g - l);
-  const double root = std::sqrt(h * h + eps);
-  return {0.5 * (g + l) - root, 0.5 - 0.5 * h / root, 0.5 + 0.5 * h / root};
-}
-
 }  // namespace
 
 PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
@@ -187,7 +177,6 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
     d_node(i) = m.dot(mesh.nodes().row(i).transpose() - plane.point);
     k_node(i) = m.dot(Eigen::Matrix3d(K.block(3 * i, 3 * i, 3, 3)) * m);
   }
-  const std::size_t nc = s.candidates.size();
   double d_min = std::numeric_limits<double>::infinity();
   for (int c : s.candidates) d_min = std::min(d_min, d_node(c));
 
@@ -211,16 +200,6 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   const double energy_noise = 1e-13 * s.max_mu * mesh.volume();
   // smoothed: ε = (smoothing · ℓ)², ℓ the approach; start from the approach of a point load
   double ell = 0.0;
-  bool ell_frozen = false;
-
-  auto free_force_residual = [&](const Eigen::VectorXd& r) {
-    double worst = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!mesh.is_fixed(static_cast<int>(i)))
-        worst = std::max(worst, r.segment<3>(3 * i).lpNorm<Eigen::Infinity>());
-    }
-    return worst;
-  };
 
   // start the neo-Hookean solves from the linear elastic solution of the first load step (the
   // condensed active-set solver: one factorization), which avoids the point load of a
@@ -283,28 +262,33 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
 
   for (int step = 1; step <= o.load_steps && status == SolveStatus::kConverged; ++step) {
     const double F = F_start + (F_total - F_start) * step / o.load_steps;
-    if (smooth && step == 1 && !warm) {
-      int closest = s.candidates.front();
-      for (int c : s.candidates) {
-        if (d_node(c) < d_node(closest)) closest = c;
-      }
-      ell = F / k_node(closest);
-      for (int c : s.candidates) {
-        const double eps = std::pow(o.smoothing * ell, 2);
-        lambda(c) = k_node(c) * eps / std::max(d_node(c) - d_min, std::sqrt(eps));
-      }
+    if (smooth) {
+      // eq. (7) at every candidate (newton_contact_impl.hpp), the plane's gap with m·d = 1
+      if (step == 1 && !warm)
+        ell = internal::smoothed_cold_start(s.candidates, d_node, d_min, k_node, F, o.smoothing,
+                                            &lambda);
+      const internal::SmoothedProblem problem{
+          mesh, s.field,     o.material_model, element,          s.candidates,   k_node, f_ext,
+          m,    o.smoothing, o.tolerance,      o.max_iterations, s.length_scale, false};
+      auto gap_of = [&](const Eigen::VectorXd& uu, double dd, int c) {
+        internal::SmoothedGap g;
+        g.g = m.dot(mesh.nodes().row(c).transpose() + uu.segment<3>(3 * c) - plane.point) - dd;
+        g.m = m;
+        return g;
+      };
+      status = internal::smoothed_load_step(problem, gap_of, F, &u, &delta, &lambda, &ell,
+                                            &cholesky, &result, &force_residual);
+      continue;
     }
-    ell_frozen = false;
     std::set<std::vector<char>> seen;
     bool cautious = false;
     bool converged = false;
     for (int it = 0; it < o.max_iterations; ++it) {
       ++result.iterations;
-      // tie the active nodes to the plane (active set) or leave all free (smoothed)
-      std::vector<char> tie = smooth ? std::vector<char>(static_cast<std::size_t>(n), 0) : tied;
-      const Reduction red = make_reduction(mesh, tie, m, t1, t2, d_node);
+      // tie the active nodes to the plane
+      const Reduction red = make_reduction(mesh, tied, m, t1, t2, d_node);
       for (Eigen::Index i = 0; i < n; ++i) {
-        if (tie[static_cast<std::size_t>(i)]) {
+        if (tied[static_cast<std::size_t>(i)]) {
           u.segment<3>(3 * i) -= (m.dot(u.segment<3>(3 * i)) - (delta - d_node(i))) * m;
         }
       }
@@ -320,114 +304,32 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
       }
       Eigen::SparseMatrix<double> H = red.T.transpose() * body.tangent * red.T;
       Eigen::VectorXd rhs(red.ny);
-      if (!smooth) {
-        // reactions on the tied nodes, residual of the reduced energy E(u) − Fδ
-        rhs = -(red.T.transpose() * (body.force - f_ext));
-        rhs(red.delta_index) += F;
-        for (int c : s.candidates) {
-          lambda(c) = tie[static_cast<std::size_t>(c)]
-                          ? m.dot(body.force.segment<3>(3 * c) - f_ext.segment<3>(3 * c))
-                          : 0.0;
-        }
-        force_residual = rhs.lpNorm<Eigen::Infinity>() / F;
-        if (force_residual < std::max(o.tolerance, 1e-4)) {
-          // equilibrium on this set: update it (primal–dual active set)
-          const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
-          const internal::TiedSetUpdate update = internal::update_tied_set(
-              s.candidates, lambda, [&gap](int c) { return gap(c); }, gap_tol, &cautious, &seen,
-              &tied);
-          if (update == internal::TiedSetUpdate::kUnchanged) {
-            if (force_residual < o.tolerance) {
-              converged = true;
-              break;
-            }
-          } else if (update == internal::TiedSetUpdate::kEmpty) {
-            status = SolveStatus::kSingularContact;
+      // reactions on the tied nodes, residual of the reduced energy E(u) − Fδ
+      rhs = -(red.T.transpose() * (body.force - f_ext));
+      rhs(red.delta_index) += F;
+      for (int c : s.candidates) {
+        lambda(c) = tied[static_cast<std::size_t>(c)]
+                        ? m.dot(body.force.segment<3>(3 * c) - f_ext.segment<3>(3 * c))
+                        : 0.0;
+      }
+      force_residual = rhs.lpNorm<Eigen::Infinity>() / F;
+      if (force_residual < std::max(o.tolerance, 1e-4)) {
+        // equilibrium on this set: update it (primal–dual active set)
+        const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
+        const internal::TiedSetUpdate update = internal::update_tied_set(
+            s.candidates, lambda, [&gap](int c) { return gap(c); }, gap_tol, &cautious, &seen,
+            &tied);
+        if (update == internal::TiedSetUpdate::kUnchanged) {
+          if (force_residual < o.tolerance) {
+            converged = true;
             break;
-          } else {
-            continue;  // re-tie and re-evaluate without a step
           }
-        }
-      } else {
-        // eq. (7) at every candidate, linearised: springs c_i = k_i w_g / w_l to the plane
-        if (!ell_frozen && std::abs(delta) > 0.0) ell = std::abs(delta);
-        if (!(ell > 0.0)) ell = 1e-6 * s.length_scale;
-        const double eps = std::pow(o.smoothing * ell, 2);
-        Eigen::VectorXd r_u = body.force - f_ext;
-        double sum_lambda = 0.0;
-        double w_max = 0.0;
-        Triplets springs;
-        rhs.setZero();
-        for (int c : s.candidates) {
-          r_u.segment<3>(3 * c) -= lambda(c) * m;
-          sum_lambda += lambda(c);
-          w_max = std::max(w_max, std::abs(smoothed(gap(c), lambda(c) / k_node(c), eps).w));
-        }
-        // y index of node c's first DoF: count free nodes before c
-        std::vector<Eigen::Index> first(static_cast<std::size_t>(n), -1);
-        Eigen::Index next_dof = 0;
-        for (Eigen::Index i = 0; i < n; ++i) {
-          if (!mesh.is_fixed(static_cast<int>(i))) {
-            first[static_cast<std::size_t>(i)] = next_dof;
-            next_dof += 3;
-          }
-        }
-        const Eigen::Index D = red.delta_index;
-        Eigen::VectorXd r_y = red.T.transpose() * r_u;
-        rhs.head(D) = -r_y.head(D);
-        rhs(D) = F - sum_lambda;
-        std::vector<Smooth> ws(nc);
-        for (std::size_t ci = 0; ci < nc; ++ci) {
-          const int c = s.candidates[ci];
-          const Smooth w = smoothed(gap(c), lambda(c) / k_node(c), eps);
-          ws[ci] = w;
-          const double cc = k_node(c) * w.wg / w.wl;
-          const double q = k_node(c) * w.w / w.wl;
-          const Eigen::Index f0 = first[static_cast<std::size_t>(c)];
-          for (int a = 0; a < 3; ++a) {
-            rhs(f0 + a) -= q * m(a);
-            for (int b = 0; b < 3; ++b) springs.emplace_back(f0 + a, f0 + b, cc * m(a) * m(b));
-            springs.emplace_back(f0 + a, D, -cc * m(a));
-            springs.emplace_back(D, f0 + a, -cc * m(a));
-          }
-          springs.emplace_back(D, D, cc);
-          rhs(D) += q;
-        }
-        Eigen::SparseMatrix<double> S(red.ny, red.ny);
-        S.setFromTriplets(springs.begin(), springs.end());
-        H += S;
-        force_residual = std::max(free_force_residual(r_u), std::abs(F - sum_lambda)) / F;
-        const bool small = force_residual < o.tolerance && w_max < o.tolerance * ell;
-        if (small && ell_frozen) {
-          converged = true;
+        } else if (update == internal::TiedSetUpdate::kEmpty) {
+          status = SolveStatus::kSingularContact;
           break;
+        } else {
+          continue;  // re-tie and re-evaluate without a step
         }
-        if (force_residual < 1e-3 && std::abs(std::abs(delta) - ell) <= 1e-3 * ell)
-          ell_frozen = true;
-        // Newton step (full; shortened only to keep every tet valid)
-        if (!cholesky.factorize(lower(H))) {
-          status = SolveStatus::kFactorizationFailed;
-          break;
-        }
-        ++result.linear_solves;
-        const Eigen::VectorXd dy = cholesky.solve(rhs);
-        const Eigen::VectorXd du = red.T * dy;
-        Eigen::VectorXd dlam = Eigen::VectorXd::Zero(n);
-        for (std::size_t ci = 0; ci < nc; ++ci) {
-          const int c = s.candidates[ci];
-          const double dg = m.dot(du.segment<3>(3 * c)) - dy(D);
-          dlam(c) = -(k_node(c) / ws[ci].wl) * (ws[ci].w + ws[ci].wg * dg);
-        }
-        double alpha = 1.0;
-        for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
-          const Eigen::VectorXd trial = u + alpha * du;
-          if (compute_body_response(mesh, s.field, o.material_model, element, trial, false).valid)
-            break;
-        }
-        u += alpha * du;
-        delta += alpha * dy(D);
-        lambda += alpha * dlam;
-        continue;
       }
       // active set: Newton step on E(u) − Fδ with u tied, backtracking line search
       if (!cholesky.factorize(lower(H))) {

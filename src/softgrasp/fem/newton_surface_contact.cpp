@@ -1,7 +1,8 @@
 // NewtonContactSolver::solve against a RigidSurface (plane, ball, cylinder): the active set
 // inside Newton with the active nodes projected onto the displaced surface and tied to its
-// tangent plane, re-linearised every iteration (equations in newton_contact.hpp and docs/fem.md,
-// "Curved rigid bodies in the Newton solver").
+// tangent plane, re-linearised every iteration, or the smoothed eq. (7) on the true gaps
+// φ(X_i + u_i − δ d) (the load step shared with the plane solve, newton_contact_impl.hpp);
+// equations in newton_contact.hpp and docs/fem.md, "Curved rigid bodies in the Newton solver".
 
 #include <fmt/format.h>
 
@@ -103,13 +104,6 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
     result.contact_normal.rowwise() = m.transpose();
     return result;
   }
-  if (o.method == ContactMethod::kSmoothed) {
-    throw InvalidInput(fmt::format(
-        "NewtonContactOptions.method: smoothed is not implemented against a curved rigid body, "
-        "got a {}; use active_set",
-        to_string(surface.shape)));
-  }
-
   const TetMesh& mesh = s.mesh;
   const Eigen::Index n = mesh.num_nodes();
   const double F_total = o.normal_force;
@@ -160,6 +154,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
       NewtonContactOptions lo = o;
       lo.normal_force = F_total / o.load_steps;
       lo.material_model = MaterialModel::kLinear;
+      lo.method = ContactMethod::kActiveSet;
       lo.load_steps = 1;
       guess = solve(surface, d, lo);
       result.iterations += guess.iterations;
@@ -206,8 +201,49 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
   double force_residual = 0.0;
   const double energy_noise = 1e-13 * s.max_mu * mesh.volume();
   std::vector<TieFrame> frame(un);
+
+  // smoothed: eq. (7) on the true gap g_i = φ(y_i) with λ̃_i = λ_i / k_i, k_i = m⁰_iᵀK_ii m⁰_i
+  // at the rest closest point's normal m⁰_i (fixed for the solve, so w depends on (g, λ) only)
+  const bool smooth = o.method == ContactMethod::kSmoothed;
+  Eigen::VectorXd k_node = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd rest_gap = Eigen::VectorXd::Zero(n);
+  double g_min = std::numeric_limits<double>::infinity();
+  double ell = 0.0;  // ε = (smoothing · ℓ)²
+  if (smooth) {
+    const Eigen::SparseMatrix<double>& K = s.stiffness(element);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3 * n);
+    for (int c : s.candidates) {
+      const SurfacePoint sp = closest(zero, 0.0, c);
+      k_node(c) = sp.normal.dot(Eigen::Matrix3d(K.block(3 * c, 3 * c, 3, 3)) * sp.normal);
+      rest_gap(c) = sp.signed_distance;
+      g_min = std::min(g_min, rest_gap(c));
+    }
+  }
+  const internal::SmoothedProblem problem{
+      mesh, s.field,     o.material_model, element,          s.candidates,   k_node, f_ext,
+      d,    o.smoothing, o.tolerance,      o.max_iterations, s.length_scale, true};
+  auto gap_of = [&](const Eigen::VectorXd& uu, double dd, int c) {
+    const SurfacePoint sp = closest(uu, dd, c);
+    internal::SmoothedGap g;
+    g.g = sp.signed_distance;
+    g.m = sp.normal;
+    g.md = sp.normal.dot(d);
+    g.hessian = distance_hessian(surface, sp.normal, sp.signed_distance + surface.radius);
+    return g;
+  };
+
   for (int step = 1; step <= o.load_steps && status == SolveStatus::kConverged; ++step) {
     const double F = F_start + (F_total - F_start) * step / o.load_steps;
+    if (smooth) {
+      if (step == 1 && !warm)
+        ell = internal::smoothed_cold_start(s.candidates, rest_gap, g_min, k_node, F, o.smoothing,
+                                            &lambda);
+      const int before = result.iterations;
+      status = internal::smoothed_load_step(problem, gap_of, F, &u, &delta, &lambda, &ell,
+                                            &cholesky, &result, &force_residual);
+      result.linearizations += result.iterations - before;  // each re-linearises φ
+      continue;
+    }
     std::set<std::vector<char>> seen;
     bool cautious = false;
     bool converged = false;
@@ -268,9 +304,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
         // equilibrium on this set: update it (primal–dual active set), as the plane solve
         const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
         const internal::TiedSetUpdate update = internal::update_tied_set(
-            s.candidates, lambda,
-            [&](int c) { return closest(u, delta, c).signed_distance; }, gap_tol, &cautious,
-            &seen, &tied);
+            s.candidates, lambda, [&](int c) { return closest(u, delta, c).signed_distance; },
+            gap_tol, &cautious, &seen, &tied);
         if (update == internal::TiedSetUpdate::kUnchanged) {
           if (force_residual < o.tolerance) {
             converged = true;
@@ -375,7 +410,9 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
   for (int c : s.candidates) {
     const std::size_t uc = static_cast<std::size_t>(c);
     result.traction(c) = lambda(c);
-    result.in_contact[uc] = tied[uc] && lambda(c) > 0.0 ? 1 : 0;
+    const bool contact =
+        smooth ? lambda(c) / k_node(c) > result.gap(c) : tied[uc] && lambda(c) > 0.0;
+    result.in_contact[uc] = contact ? 1 : 0;
   }
   if (status == SolveStatus::kConverged) {
     // the patch indicator's k of the contact's scale (see the plane solve)

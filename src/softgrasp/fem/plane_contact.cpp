@@ -295,7 +295,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
     return result;
   }
   if ((m - s.cached_normal).norm() > 1e-14) {
-    s.columns.clear();
+    s.normal_loads.reset(s.num_free);
     s.cached_normal = m;
   }
 
@@ -331,8 +331,10 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(na + 1, na + 1);
     Eigen::VectorXd rhs(na + 1);
     for (Eigen::Index b = 0; b < na; ++b) {
-      const Eigen::VectorXd& col = s.columns.at(nodes[static_cast<std::size_t>(b)]);
-      for (Eigen::Index a = 0; a < na; ++a) M(a, b) = col(active[static_cast<std::size_t>(a)]);
+      const Eigen::Index jb = s.normal_loads.column(nodes[static_cast<std::size_t>(b)]);
+      for (Eigen::Index a = 0; a < na; ++a) {
+        M(a, b) = s.normal_loads.gram()(s.normal_loads.column(nodes[static_cast<std::size_t>(a)]), jb);
+      }
       M(b, na) = -1.0;
       M(na, b) = 1.0;
       rhs(b) = -d(active[static_cast<std::size_t>(b)]);
@@ -351,9 +353,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
     delta = x(na);
     // gaps of all candidates
     g = d.array() - delta;
-    for (Eigen::Index b = 0; b < na; ++b) {
-      g += lambda_active(b) * s.columns.at(nodes[static_cast<std::size_t>(b)]);
-    }
+    g += s.candidate_normal_displacement(nodes, lambda_active, m, &result.linear_solves);
     const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
     std::vector<int> next = next_active_set(active, lambda_active, g, gap_tol, cautious);
     if (next == active) {

@@ -7,6 +7,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #if SOFTGRASP_HAVE_CHOLMOD
@@ -29,15 +30,38 @@ class SparseCholesky {
       solver_ = std::make_unique<Solver>();
       solver_->analyzePattern(A);
       remember_pattern(A);
+      inverse_permutation_.clear();
     }
     solver_->factorize(A);
     ok_ = solver_->info() == Eigen::Success;
     if (!ok_) outer_.clear();  // analyse afresh next time
+    if (ok_ && inverse_permutation_.empty()) build_tree();
     return ok_;
   }
   bool ok() const { return ok_; }
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const { return solver_->solve(B); }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return solver_->solve(b); }
+
+  /// A right-hand side with few non-zeros: (row, value) pairs, rows in [0, n).
+  using SparseRhs = std::vector<std::pair<int, double>>;
+  /// Half solves Y = W P B with W = L⁻¹ (LLᵀ) or D^{-1/2} L⁻¹ (LDLᵀ), so that
+  /// bᵢᵀ A⁻¹ bⱼ = yᵢᵀ yⱼ: Gram products of forward half solves stand in for full solves
+  /// (the flexibility of contact nodes, sparse_cholesky.cpp). Y is zero outside the rows reached
+  /// from the non-zeros of B along the elimination tree; only the supernodes on those paths are
+  /// visited. `rows` lists those rows (factor order, ascending), `values` Y there (#rows × #rhs).
+  struct HalfSolve {
+    std::vector<int> rows;
+    Eigen::MatrixXd values;
+  };
+  /// Requires ok().
+  HalfSolve forward(const std::vector<SparseRhs>& rhs) const;
+  /// The other half: x = A⁻¹ b = Pᵀ Wᵀ z for z = W P b, given in factor order (length n).
+  /// Requires ok().
+  Eigen::VectorXd backward(const Eigen::VectorXd& z) const;
+  /// AᵀB of two dense blocks with the same rows (the Gram products of half solves), through
+  /// the BLAS under CHOLMOD when the build has it.
+  static Eigen::MatrixXd transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& B);
   static const char* name() {
 #if SOFTGRASP_HAVE_CHOLMOD
     return "CHOLMOD supernodal LLt";
@@ -48,10 +72,20 @@ class SparseCholesky {
 
  private:
 #if SOFTGRASP_HAVE_CHOLMOD
-  using Solver = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
+  // Eigen's wrapper, with read access to CHOLMOD's supernodal factor for the half solves.
+  class Solver : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+   public:
+    const cholmod_factor* factor() const { return this->m_cholmodFactor; }
+  };
 #else
   using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 #endif
+  // Per factorization (after the analysis): the supernode of each factor column, each
+  // supernode's parent in the elimination tree (−1 at a root) and the inverse permutation.
+  void build_tree();
+  std::vector<int> column_supernode_;
+  std::vector<int> supernode_parent_;
+  std::vector<int> inverse_permutation_;
   bool same_pattern(const Eigen::SparseMatrix<double>& A) const {
     if (!solver_ || outer_.empty() || !A.isCompressed() || A.rows() != rows_ ||
         A.cols() + 1 != static_cast<Eigen::Index>(outer_.size()) ||

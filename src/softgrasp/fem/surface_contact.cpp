@@ -17,42 +17,6 @@
 
 namespace softgrasp::fem {
 
-void LinearContactSolver::Impl::ensure_blocks(const std::vector<int>& nodes, int* solves) {
-  std::vector<int> missing;
-  for (int j : nodes) {
-    if (blocks.find(j) == blocks.end()) missing.push_back(j);
-  }
-  const Eigen::Index nc = static_cast<Eigen::Index>(candidates.size());
-  const std::size_t kBatch = solve_batch(3);  // nodes per solve, 3 right-hand sides each
-  for (std::size_t start = 0; start < missing.size(); start += kBatch) {
-    const std::size_t count = std::min(kBatch, missing.size() - start);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(num_free, static_cast<Eigen::Index>(3 * count));
-    for (std::size_t c = 0; c < count; ++c) {
-      const int j = missing[start + c];
-      for (int k = 0; k < 3; ++k) {
-        const int f = free_index[static_cast<std::size_t>(3 * j + k)];
-        if (f >= 0) rhs(f, static_cast<Eigen::Index>(3 * c) + k) = 1.0;
-      }
-    }
-    const Eigen::MatrixXd w = solve_free(rhs);
-    *solves += static_cast<int>(3 * count);
-    for (std::size_t c = 0; c < count; ++c) {
-      Eigen::MatrixXd block = Eigen::MatrixXd::Zero(3 * nc, 3);
-      for (Eigen::Index i = 0; i < nc; ++i) {
-        for (int k = 0; k < 3; ++k) {
-          const int f =
-              free_index[static_cast<std::size_t>(3 * candidates[static_cast<std::size_t>(i)] + k)];
-          if (f < 0) continue;
-          for (int l = 0; l < 3; ++l) {
-            block(3 * i + k, l) = w(f, static_cast<Eigen::Index>(3 * c) + l);
-          }
-        }
-      }
-      blocks.emplace(missing[start + c], std::move(block));
-    }
-  }
-}
-
 namespace {
 
 void check_surface_options(const SurfaceContactOptions& o) {
@@ -182,17 +146,19 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
       ++result.iterations;
       std::vector<int> nodes;
       for (int c : active) nodes.push_back(node_of(c));
-      s.ensure_blocks(nodes, &result.linear_solves);
+      s.ensure_unit_loads(nodes, &result.linear_solves);
       const Eigen::Index na = static_cast<Eigen::Index>(active.size());
       Eigen::MatrixXd M = Eigen::MatrixXd::Zero(na + 1, na + 1);
       Eigen::VectorXd rhs(na + 1);
       for (Eigen::Index b = 0; b < na; ++b) {
         const int cb = active[static_cast<std::size_t>(b)];
-        const Eigen::MatrixXd& block = s.blocks.at(nodes[static_cast<std::size_t>(b)]);
         const Vec3 mb = normal.row(cb).transpose();
         for (Eigen::Index a = 0; a < na; ++a) {
           const int ca = active[static_cast<std::size_t>(a)];
-          M(a, b) = normal.row(ca).transpose().dot(block.block<3, 3>(3 * ca, 0) * mb);
+          M(a, b) = normal.row(ca).transpose().dot(
+              s.unit_flexibility(nodes[static_cast<std::size_t>(a)],
+                                 nodes[static_cast<std::size_t>(b)]) *
+              mb);
         }
         M(b, na) = -c_dot(cb);
         M(na, b) = c_dot(cb);
@@ -212,12 +178,11 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
       solved_set = active;
       delta = x(na);
       // displacements and linearised gaps of all candidates
-      u.setZero();
+      PointMatrix loads(na, 3);
       for (Eigen::Index b = 0; b < na; ++b) {
-        const int cb = active[static_cast<std::size_t>(b)];
-        const Vec3 fb = lambda_active(b) * normal.row(cb).transpose();
-        u.noalias() += s.blocks.at(nodes[static_cast<std::size_t>(b)]) * fb;
+        loads.row(b) = lambda_active(b) * normal.row(active[static_cast<std::size_t>(b)]);
       }
+      u = s.candidate_displacement(nodes, loads, &result.linear_solves);
       Eigen::VectorXd g(nci);
       for (Eigen::Index c = 0; c < nci; ++c) {
         g(c) = g_bar(c) + normal.row(c).transpose().dot(u.segment<3>(3 * c)) - c_dot(c) * delta;
