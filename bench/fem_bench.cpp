@@ -71,9 +71,26 @@ void report(benchmark::State& state, const TetMesh& mesh, double total, double r
   if (cpu_reference > 0.0) state.counters["cpu_ratio"] = cpu_total / cpu_reference;
 }
 
+// One factorization of an unrelated small stiffness, once per process: the first CHOLMOD /
+// OpenBLAS call pays one-time set-up (workspace, threads) that would otherwise be charged to
+// whichever case runs first (the 1.4k sphere: 3.4 instead of ≈ 2). The stiffness pattern cache
+// stays cold for every measured mesh.
+void warm_up_factorization() {
+  static const bool done = [] {
+    PadFingertipOptions o;
+    o.elements_across_contact = 1.0;
+    const TetMesh mesh = make_pad_fingertip(o);
+    LinearContactSolver solver(mesh, ElasticMaterial{kE, kNu});
+    benchmark::DoNotOptimize(solver.factorization_seconds());
+    return true;
+  }();
+  benchmark::DoNotOptimize(done);
+}
+
 // Linear, frictionless: construction (stiffness + its factorization) and the contact solve.
 void linear_case(benchmark::State& state, const TetMesh& mesh, const RigidPlane& plane,
                  double force) {
+  warm_up_factorization();
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
     const double c0 = process_cpu_seconds();

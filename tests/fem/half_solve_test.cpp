@@ -145,10 +145,21 @@ TEST(FemHalfSolve, LoadsAddedInBatchesKeepOneGramMatrix) {
   const Eigen::MatrixXd B = dense(loads, k.lower.rows());
   const Eigen::MatrixXd flexibility = B.transpose() * chol.solve(B);
   ASSERT_EQ(store.gram().rows(), 30);
-  EXPECT_LT((store.gram() - flexibility).norm(), 1e-11 * flexibility.norm());
-  EXPECT_TRUE(store.contains(117));
+  // columns are reordered within a batch (by first factor column): compare through column()
+  Eigen::MatrixXd gram(30, 30);
+  std::vector<char> used(30, 0);
+  for (int i = 0; i < 30; ++i) {
+    ASSERT_TRUE(store.contains(100 + i));
+    const Eigen::Index ci = store.column(100 + i);
+    ASSERT_GE(ci, 10 * (i / 10));  // within its batch's columns
+    ASSERT_LT(ci, 10 * (i / 10) + 10);
+    used[static_cast<std::size_t>(ci)] = 1;
+    for (int j = 0; j < 30; ++j) gram(i, j) = store.gram()(ci, store.column(100 + j));
+  }
+  EXPECT_EQ(std::count(used.begin(), used.end(), 1), 30);
+  EXPECT_LT((gram - flexibility).norm(), 1e-11 * flexibility.norm());
+  EXPECT_LT((store.gram() - store.gram().transpose()).norm(), 1e-14 * flexibility.norm());
   EXPECT_FALSE(store.contains(99));
-  EXPECT_EQ(store.column(117), 17);
   // displacement under a combination of loads from different batches
   const std::vector<Eigen::Index> columns = {store.column(102), store.column(115), store.column(129)};
   const Eigen::Vector3d coefficients(0.5, -2.0, 1.25);

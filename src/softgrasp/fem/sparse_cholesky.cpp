@@ -27,6 +27,22 @@ void dtrsv_(const char* uplo, const char* trans, const char* diag, const int* n,
 
 namespace softgrasp::fem::internal {
 
+void SparseCholesky::add_transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                            Eigen::Ref<Eigen::MatrixXd> C) {
+#if SOFTGRASP_HAVE_BLAS
+  const auto m = static_cast<int>(A.cols()), n = static_cast<int>(B.cols());
+  const auto k = static_cast<int>(A.rows());
+  if (m == 0 || n == 0 || k == 0) return;
+  const auto lda = static_cast<int>(A.outerStride()), ldb = static_cast<int>(B.outerStride());
+  const auto ldc = static_cast<int>(C.outerStride());
+  const double one = 1.0;
+  dgemm_("T", "N", &m, &n, &k, &one, A.data(), &lda, B.data(), &ldb, &one, C.data(), &ldc);
+#else
+  C.noalias() += A.transpose() * B;
+#endif
+}
+
 Eigen::MatrixXd SparseCholesky::transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                                    const Eigen::Ref<const Eigen::MatrixXd>& B) {
   Eigen::MatrixXd C(A.cols(), B.cols());
@@ -136,6 +152,7 @@ void SparseCholesky::build_tree() {
       column_supernode_[static_cast<std::size_t>(j)] = k;
     }
   }
+  supernode_start_.assign(f.super, f.super + f.nsuper + 1);
   // the parent holds the first row below the supernode's diagonal block
   supernode_parent_.assign(static_cast<std::size_t>(f.nsuper), -1);
   for (int k = 0; k < f.nsuper; ++k) {
@@ -231,7 +248,11 @@ Eigen::VectorXd SparseCholesky::backward(const Eigen::VectorXd& z) const {
 #else  // Eigen's SimplicialLDLT: P A Pᵀ = L D Lᵀ, W = D^{-1/2} L⁻¹ (dense half solves)
 
 void SparseCholesky::build_tree() {
-  inverse_permutation_.assign(static_cast<std::size_t>(solver_->rows()), 0);
+  const auto n = static_cast<int>(solver_->rows());
+  inverse_permutation_.assign(static_cast<std::size_t>(n), 0);
+  column_supernode_.assign(static_cast<std::size_t>(n), 0);
+  supernode_parent_.assign(1, -1);
+  supernode_start_ = {0, n};
 }
 
 SparseCholesky::HalfSolve SparseCholesky::forward(const std::vector<SparseRhs>& rhs) const {

@@ -58,6 +58,23 @@ class SparseCholesky {
   /// The other half: x = A⁻¹ b = Pᵀ Wᵀ z for z = W P b, given in factor order (length n).
   /// Requires ok().
   Eigen::VectorXd backward(const Eigen::VectorXd& z) const;
+  /// The factor's supernode tree, for pruned Gram products of half solves (ok() required):
+  /// supernode k holds the factor columns [supernode_start(k), supernode_start(k + 1)); a half
+  /// solve from matrix row r is non-zero exactly on the supernodes from the one holding factor
+  /// column factor_position(r) up to the root. Without CHOLMOD: one supernode.
+  int factor_position(int row) const {
+    return inverse_permutation_[static_cast<std::size_t>(row)];
+  }
+  int supernode_of_column(int column) const {
+    return column_supernode_[static_cast<std::size_t>(column)];
+  }
+  int supernode_parent(int k) const { return supernode_parent_[static_cast<std::size_t>(k)]; }
+  int supernode_start(int k) const { return supernode_start_[static_cast<std::size_t>(k)]; }
+  int supernode_count() const { return static_cast<int>(supernode_start_.size()) - 1; }
+  /// C += AᵀB (C a block of a column-major matrix), through the BLAS when the build has it.
+  static void add_transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                     Eigen::Ref<Eigen::MatrixXd> C);
   /// AᵀB of two dense blocks with the same rows (the Gram products of half solves), through
   /// the BLAS under CHOLMOD when the build has it.
   static Eigen::MatrixXd transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -85,6 +102,7 @@ class SparseCholesky {
   void build_tree();
   std::vector<int> column_supernode_;
   std::vector<int> supernode_parent_;
+  std::vector<int> supernode_start_;
   std::vector<int> inverse_permutation_;
   bool same_pattern(const Eigen::SparseMatrix<double>& A) const {
     if (!solver_ || outer_.empty() || !A.isCompressed() || A.rows() != rows_ ||
