@@ -194,6 +194,7 @@ struct ContactRequest {
   fem::ContactMethod method = fem::ContactMethod::kActiveSet;
   double mu = kDefaultMu;
   std::vector<double> forces{kDefaultForce};
+  std::optional<double> approach;  // --approach: δ prescribed, F = Σλ the result
   std::optional<double> resolution;
   std::optional<double> mujoco_force;
   int max_iterations = 0;  // 0: the solver's default
@@ -309,6 +310,7 @@ ContactRequest parse_request(const ContactArgs& a) {
   // forces
   if (!a.force.empty()) r.forces = {parse_positive("--force", a.force, " (N)")};
   if (!a.forces.empty()) r.forces = parse_force_range("--forces", a.forces, kMaxForces);
+  if (!a.approach.empty()) r.approach = parse_positive("--approach", a.approach, " (m)");
   if (!a.resolution.empty()) {
     if (r.finger == FingerKind::kFile && !r.surface_file) {
       reject("--resolution", fmt::format("not used with a mesh file (its elements are given), "
@@ -381,6 +383,23 @@ ContactRequest parse_request(const ContactArgs& a) {
     reject(r.coupled_friction ? "--coupled-friction" : "--limit-surface",
            "reports its results in the JSON output: add --json");
   }
+  if (r.approach) {
+    const auto approach_needs = [&](const std::string& what) {
+      reject("--approach", fmt::format("the prescribed approach is solved by the linear active set "
+                                       "against a plane only: {}",
+                                       what));
+    };
+    if (r.uses_newton()) {
+      approach_needs("drop --material neo-hookean / --contact-method smoothed / the anp element "
+                     "(linear tets, ν ≤ 0.45)");
+    }
+    if (r.body.shape != fem::RigidSurfaceShape::kPlane) {
+      approach_needs(fmt::format("got --surface {}", r.body.text));
+    }
+    if (r.coupled_friction || r.limit_surface || r.mujoco_force) {
+      approach_needs("--coupled-friction, --limit-surface and --mujoco-force take forces");
+    }
+  }
   return r;
 }
 
@@ -443,16 +462,25 @@ fem::TetMesh mesh_surface_files(const ContactRequest& r) {
   }
 }
 
+// The force a prescribed approach δ gives by Hertz (sphere of radius R on a plane), the
+// expected force of the mesh grading: F = (4/3) E* √R δ^{3/2}, E* = E/(1 − ν²).
+double hertz_force_at_approach(double radius, const fem::ElasticMaterial& m, double delta) {
+  const double e_star = m.youngs_modulus / (1.0 - m.poissons_ratio * m.poissons_ratio);
+  return 4.0 / 3.0 * e_star * std::sqrt(radius) * std::pow(delta, 1.5);
+}
+
 FingerModel make_finger(const ContactRequest& r) {
   const double f_max = *std::max_element(r.forces.begin(), r.forces.end());
   switch (r.finger) {
     case FingerKind::kSphere: {
       fem::SphereFingertipOptions o;
       o.radius = r.radius;
+      const double f_grade =
+          r.approach ? hertz_force_at_approach(r.radius, r.material, *r.approach) : f_max;
       const double a = std::min(
           r.radius,
           fem::hertz_sphere_on_plane(r.radius, r.material.youngs_modulus,
-                                     r.material.poissons_ratio, f_max)
+                                     r.material.poissons_ratio, f_grade)
               .contact_radius);
       o.contact_radius = a;
       if (r.resolution) o.elements_across_contact = elements_across(a, *r.resolution);
@@ -469,8 +497,12 @@ FingerModel make_finger(const ContactRequest& r) {
       o.material = r.material;
       o.expected_force = f_max;
       const fem::PadContactSite site = fem::pad_contact_site(o, r.location);
+      const double f_grade =
+          r.approach ? hertz_force_at_approach(site.effective_radius, r.material, *r.approach)
+                     : f_max;
+      o.expected_force = f_grade;
       const double a = fem::hertz_sphere_on_plane(site.effective_radius, r.material.youngs_modulus,
-                                                  r.material.poissons_ratio, f_max)
+                                                  r.material.poissons_ratio, f_grade)
                            .contact_radius;
       o.contact_radius = a;
       if (r.resolution) o.elements_across_contact = elements_across(a, *r.resolution);
@@ -525,6 +557,15 @@ class ContactSolver {
       return linear_->solve(plane, o);
     }
     return newton_->solve(plane, newton_options(force));
+  }
+
+  // The plane advanced by a prescribed δ (linear solver; parse_request rejects the rest).
+  PlaneContactResult solve_at_approach(const fem::RigidPlane& plane, double approach) {
+    fem::PlaneContactOptions o;
+    o.approach = approach;
+    o.friction_coefficient = request_.mu;
+    if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
+    return linear_->solve(plane, o);
   }
 
   fem::NewtonContactOptions newton_options(double force) const {
@@ -957,6 +998,12 @@ CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& a) {
   CLI::Option* forces =
       cmd->add_option("--forces", a.forces, "force sweep F0:F1:N (N forces, both ends included)");
   force->excludes(forces);
+  CLI::Option* approach = cmd->add_option(
+      "--approach", a.approach,
+      "prescribed approach D (m) > 0 instead of a force: the plane advances by D from first "
+      "touch, the normal force is the result (linear active set, planes)");
+  approach->excludes(force);
+  approach->excludes(forces);
   add_text_option(cmd, "--resolution", a.resolution,
                   "element size in the contact zone (m); default: a/7 (sphere), a/5 (pad) with a "
                   "the Hertz estimate at the largest force");
@@ -1007,9 +1054,21 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
   for (std::size_t i = 0; i < count; ++i) {
     const double f = r.forces[i];
     const Clock::time_point t0 = Clock::now();
-    Sample s{f, curved ? solver.solve(body, plane.normal, f) : solver.solve(plane, f), 0.0,
-             std::nullopt, nullptr};
+    Sample s{f,
+             r.approach       ? solver.solve_at_approach(plane, *r.approach)
+             : curved         ? solver.solve(body, plane.normal, f)
+                              : solver.solve(plane, f),
+             0.0, std::nullopt, nullptr};
     s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (r.approach && s.result.status != SolveStatus::kConverged) {
+      fmt::print(err,
+                 "softgrasp: contact: solver did not converge at approach {:g} m: status {}, {} "
+                 "iterations, residual {:.3g}; try more --max-iterations\n",
+                 *r.approach, fem::to_string(s.result.status), s.result.iterations,
+                 s.result.residual);
+      return kExitNotConverged;
+    }
+    if (r.approach) s.force = s.result.patch.normal_force;  // F = Σλ, the result
     if (s.result.status != SolveStatus::kConverged) {
       fmt::print(err,
                  "softgrasp: contact: solver did not converge at F = {:g} N: status {}, {} "
@@ -1072,7 +1131,8 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
     inputs["element"] = fem::to_string(r.element);
     inputs["contact_method"] = fem::to_string(r.method);
     inputs["mu"] = r.mu;
-    inputs["forces"] = r.forces;
+    inputs["forces"] = r.approach ? nlohmann::json(nullptr) : nlohmann::json(r.forces);
+    inputs["approach"] = optional_json(r.approach);
     inputs["resolution"] = optional_json(r.resolution);
     inputs["max_iterations"] =
         r.max_iterations > 0 ? nlohmann::json(r.max_iterations) : nlohmann::json(nullptr);

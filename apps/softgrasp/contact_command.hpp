@@ -36,6 +36,7 @@ struct ContactArgs {
   std::string mu;
   std::string force;
   std::string forces;
+  std::string approach;  // --approach D: prescribed approach instead of a force
   std::string resolution;
   std::string max_iterations;
   std::string load_steps;

@@ -116,6 +116,28 @@ TEST(CliContact, SphereContactRadiusMatchesHertz) {
   EXPECT_NEAR(j["peak_pressure"].get<double>() / h.peak_pressure, 1.0, 0.3);
 }
 
+// --approach: the approach a --force run found gives that force back. The two runs' meshes are
+// graded for slightly different contact radii (the approach run estimates its force by Hertz from
+// δ, which includes the finite body's compliance), so they agree to the discretisation error,
+// not to round-off: 1 % (measured 1.4e-4 at the default resolution).
+TEST(CliContact, PrescribedApproachGivesBackTheForce) {
+  const Outcome by_force = run_cli(with(kSphere, {"--force", "0.05", "--json"}));
+  ASSERT_EQ(by_force.status, 0) << by_force.err;
+  const auto jf = nlohmann::json::parse(by_force.out);
+  const double delta = jf["approach"].get<double>();
+  const Outcome by_approach =
+      run_cli(with(kSphere, {"--approach", fmt::format("{:.17g}", delta), "--json"}));
+  ASSERT_EQ(by_approach.status, 0) << by_approach.err;
+  const auto ja = nlohmann::json::parse(by_approach.out);
+  EXPECT_EQ(ja["status"], "converged");
+  EXPECT_DOUBLE_EQ(ja["approach"].get<double>(), delta);
+  EXPECT_DOUBLE_EQ(ja["inputs"]["approach"].get<double>(), delta);
+  EXPECT_TRUE(ja["inputs"]["forces"].is_null());
+  EXPECT_NEAR(ja["normal_force"].get<double>(), 0.05, 0.01 * 0.05);
+  EXPECT_NEAR(ja["contact_radius"].get<double>(), jf["contact_radius"].get<double>(),
+              0.01 * jf["contact_radius"].get<double>());
+}
+
 TEST(CliContact, SphereSweepFollowsPowerLawAndExports) {
   const fs::path dir = temp_dir("sweep");
   const std::string csv = (dir / "sweep.csv").string();
@@ -362,6 +384,15 @@ INSTANTIATE_TEST_SUITE_P(
         Rejection{"range_zero_count", {"--forces", "1:2:0"}, "--forces: must be F0:F1:N"},
         Rejection{"range_one_count", {"--forces", "1:2:1"}, "N = 1 needs F0 = F1), got \"1:2:1\""},
         Rejection{"force_and_range", {"--force", "1", "--forces", "1:2:3"}, "--force excludes --forces"},
+        Rejection{"negative_approach", {"--approach", "-1e-5"}, "--approach: must be > 0 (m), got -1e-5"},
+        Rejection{"approach_and_force", {"--approach", "5e-5", "--force", "1"}, "--force excludes --approach"},
+        Rejection{"approach_newton", {"--approach", "5e-5", "--material", "neo-hookean"},
+                  "--approach: the prescribed approach is solved by the linear active set against "
+                  "a plane only: drop --material neo-hookean"},
+        Rejection{"approach_curved", {"--approach", "5e-5", "--surface", "sphere:0.02"},
+                  "against a plane only: got --surface sphere:0.02"},
+        Rejection{"approach_coupled", {"--approach", "5e-5", "--coupled-friction", "--json"},
+                  "--coupled-friction, --limit-surface and --mujoco-force take forces"},
         Rejection{"unknown_location", {"--finger", "pad", "--location", "side"},
                   "--location: must be flat, intermediate or round, got \"side\""},
         Rejection{"location_on_sphere", {"--location", "flat"},

@@ -202,6 +202,44 @@ TEST(FemPlaneContact, NonConvergenceIsAStatus) {
   EXPECT_EQ(r.patch.max_torque, 0.0);
 }
 
+// Prescribed approach (PlaneContactOptions::approach) and prescribed force are two forms of one
+// problem: the approach the force solve finds gives back its force, contact set and tractions
+// (1e-9: both are exact active-set solutions of condensed systems; the force one carries δ as an
+// unknown, the approach one Σλ as a result). Hertz's F ∝ δ^{3/2} gives the force at 1.5 δ.
+TEST(FemPlaneContact, PrescribedApproachGivesBackTheForce) {
+  const double force = 0.05;
+  LinearContactSolver solver(hertz_mesh(force, 3.0), kMaterial);
+  PlaneContactOptions by_force;
+  by_force.normal_force = force;
+  const PlaneContactResult f = solver.solve(plane_below_pole(), by_force);
+  expect_exact_contact(f, solver, force);
+  PlaneContactOptions by_approach;
+  by_approach.approach = f.approach;
+  by_approach.normal_force = -1.0;  // unused when the approach is given
+  const PlaneContactResult a = solver.solve(plane_below_pole(), by_approach);
+  ASSERT_EQ(a.status, SolveStatus::kConverged);
+  EXPECT_EQ(a.approach, f.approach);
+  EXPECT_NEAR(a.patch.normal_force, force, 1e-9 * force);
+  EXPECT_EQ(a.patch.nodes, f.patch.nodes);
+  EXPECT_LT((a.traction - f.traction).lpNorm<Eigen::Infinity>(), 1e-9 * force);
+  EXPECT_NEAR(a.patch.max_torque, f.patch.max_torque, 1e-9 * f.patch.max_torque);
+  expect_exact_contact(a, solver, a.patch.normal_force);
+  // deeper: F(1.5 δ) / F(δ) = 1.5^{3/2} for Hertz; the finite body and the mesh move it by a few
+  // per cent (the body's compliance adds a part linear in F to δ, which lowers the exponent)
+  by_approach.approach = 1.5 * f.approach;
+  const PlaneContactResult deeper = solver.solve(plane_below_pole(), by_approach);
+  ASSERT_EQ(deeper.status, SolveStatus::kConverged);
+  EXPECT_NEAR(deeper.patch.normal_force / force, std::pow(1.5, 1.5), 0.05 * std::pow(1.5, 1.5));
+  EXPECT_GT(deeper.patch.nodes.size(), f.patch.nodes.size());
+  // an approach that does not reach the finger, or a non-finite one
+  by_approach.approach = -1e-6;
+  expect_invalid([&] { solver.solve(plane_below_pole(), by_approach); },
+                 {"PlaneContactOptions.approach", "-1e-06", "does not reach the finger"});
+  by_approach.approach = std::nan("");
+  expect_invalid([&] { solver.solve(plane_below_pole(), by_approach); },
+                 {"PlaneContactOptions.approach", "finite"});
+}
+
 TEST(FemPlaneContact, RejectsBadInput) {
   expect_invalid([] { LinearContactSolver(testing::unit_cube({}), kMaterial); },
                  {"LinearContactSolver", "no fixed nodes"});

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,11 @@ struct PlaneContactOptions {
   double normal_force = 1.0;          ///< F = Σλ_i (N), > 0 (prescribed total normal force)
   double friction_coefficient = 1.0;  ///< μ ≥ 0, used only for τ_max (no friction in the solve)
   int max_iterations = 50;            ///< primal–dual active set iterations, ≥ 1
+  /// Prescribed approach instead of prescribed force (LinearContactSolver's plane solve only):
+  /// the plane advances by this δ (m) along m from `point`, and F = Σλ_i is the result
+  /// (`normal_force` unused). Must exceed the finger's distance to the plane at zero approach
+  /// (otherwise the plane does not touch it). Unset: the force is prescribed.
+  std::optional<double> approach;
 };
 
 /// The contact patch measured from a converged solution (all in SI units, world frame unless
@@ -127,8 +133,10 @@ class LinearContactSolver {
   /// Solves K u = Σ_i λ_i m e_i (eq. 9, f = 0) with g ≥ 0, λ ≥ 0, gλ = 0 (eq. 6) at the
   /// non-fixed boundary nodes and Σλ_i = F, by a primal–dual active set method (semismooth Newton
   /// on min(λ, k g) = 0) on the system condensed onto the contact nodes; the approach δ is an
-  /// unknown. Exact complementarity at convergence.
-  /// @throws InvalidInput on a non-positive force, negative μ, zero normal or non-finite input.
+  /// unknown. Exact complementarity at convergence. With `options.approach` set, δ is given and
+  /// Σλ_i is the result (the same active set without the force row).
+  /// @throws InvalidInput on a non-positive force, negative μ, zero normal, non-finite input, or
+  /// a prescribed approach that does not reach the finger.
   PlaneContactResult solve(const RigidPlane& plane, const PlaneContactOptions& options);
 
   /// Frictionless contact with a curved (or plane) rigid body given by its signed distance φ

@@ -261,7 +261,13 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
   Impl& s = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
   // input checks
-  if (!std::isfinite(options.normal_force) || !(options.normal_force > 0.0)) {
+  const bool prescribed_approach = options.approach.has_value();
+  if (prescribed_approach && !std::isfinite(*options.approach)) {
+    throw InvalidInput(fmt::format("PlaneContactOptions.approach: must be finite (m), got {}",
+                                   *options.approach));
+  }
+  if (!prescribed_approach &&
+      (!std::isfinite(options.normal_force) || !(options.normal_force > 0.0))) {
     throw InvalidInput(fmt::format(
         "PlaneContactOptions.normal_force: must be > 0 (N), got {}; the finger must press on "
         "the plane",
@@ -283,7 +289,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
         plane.normal.z()));
   }
   const Vec3 m = plane.normal.normalized();
-  const double F = options.normal_force;
+  double F = prescribed_approach ? 0.0 : options.normal_force;  // Σλ_i once solved
   PlaneContactResult result;
   const Eigen::Index n = s.mesh.num_nodes();
   result.displacement = PointMatrix::Zero(n, 3);
@@ -307,6 +313,12 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
         m.dot(s.mesh.nodes().row(s.candidates[c]).transpose() - plane.point);
   }
   const double d_min = d.minCoeff();
+  if (prescribed_approach && !(*options.approach > d_min)) {
+    throw InvalidInput(fmt::format(
+        "PlaneContactOptions.approach: {} m does not reach the finger: the plane must advance "
+        "more than {} m (the closest node's distance at zero approach)",
+        *options.approach, d_min));
+  }
   std::vector<int> active;  // positions in candidates, sorted
   for (std::size_t c = 0; c < nc; ++c) {
     if (d(static_cast<Eigen::Index>(c)) <= d_min + 1e-9 * s.length_scale) {
@@ -314,8 +326,8 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
     }
   }
 
-  // primal–dual active set: on A solve G_AA λ_A − δ1 = −d_A, 1ᵀλ_A = F; then
-  // A ← {i ∈ A : λ_i > 0} ∪ {i ∉ A : g_i < 0}
+  // primal–dual active set: on A solve G_AA λ_A − δ1 = −d_A, 1ᵀλ_A = F (prescribed approach:
+  // G_AA λ_A = δ1 − d_A); then A ← {i ∈ A : λ_i > 0} ∪ {i ∉ A : g_i < 0}
   Eigen::VectorXd
       lambda_active;  // λ on solved_set, the last set the condensed system was solved on
   std::vector<int> solved_set;
@@ -328,18 +340,23 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
     for (int c : active) nodes.push_back(s.candidates[static_cast<std::size_t>(c)]);
     s.ensure_columns(nodes, m, &result.linear_solves);
     const Eigen::Index na = static_cast<Eigen::Index>(active.size());
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(na + 1, na + 1);
-    Eigen::VectorXd rhs(na + 1);
+    const Eigen::Index nx = prescribed_approach ? na : na + 1;  // + δ when the force is given
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nx, nx);
+    Eigen::VectorXd rhs(nx);
     for (Eigen::Index b = 0; b < na; ++b) {
       const Eigen::Index jb = s.normal_loads.column(nodes[static_cast<std::size_t>(b)]);
       for (Eigen::Index a = 0; a < na; ++a) {
         M(a, b) = s.normal_loads.gram()(s.normal_loads.column(nodes[static_cast<std::size_t>(a)]), jb);
       }
+      if (prescribed_approach) {
+        rhs(b) = *options.approach - d(active[static_cast<std::size_t>(b)]);
+        continue;
+      }
       M(b, na) = -1.0;
       M(na, b) = 1.0;
       rhs(b) = -d(active[static_cast<std::size_t>(b)]);
     }
-    rhs(na) = F;
+    if (!prescribed_approach) rhs(na) = F;
     M.topLeftCorner(na, na) =
         0.5 * (M.topLeftCorner(na, na) + M.topLeftCorner(na, na).transpose()).eval();
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
@@ -350,7 +367,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
     }
     lambda_active = x.head(na);
     solved_set = active;
-    delta = x(na);
+    delta = prescribed_approach ? *options.approach : x(na);
     // gaps of all candidates
     g = d.array() - delta;
     g += s.candidate_normal_displacement(nodes, lambda_active, m, &result.linear_solves);
@@ -369,6 +386,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
   }
   if (result.iterations > options.max_iterations) result.iterations = options.max_iterations;
   result.approach = delta;
+  if (prescribed_approach) F = lambda_active.size() > 0 ? lambda_active.sum() : 0.0;
 
   // displacement from one solve with the contact forces; tractions, gaps, residuals
   Eigen::VectorXd f = Eigen::VectorXd::Zero(s.num_free);
