@@ -180,7 +180,8 @@ BENCHMARK(BM_LinearPad)->Args({15, 300})->Args({40, 100})->Iterations(1)->Unit(b
 
 // Neo-Hookean pad at 25 N from rest (REFERENCES §4: a/R ≈ 0.5), Newton with the active set;
 // state.range(1) load steps (5: the earlier default; 1: one step from the linear guess at 25 N,
-// the goal row — same converged state: compare approach_um and area_mm2).
+// the goal row — same converged state: compare approach_um and area_mm2). n = 8: 17.9k nodes,
+// ≈ 10 s CPU.
 void BM_NeoHookeanPad25N(benchmark::State& state) {
   PadFingertipOptions po;
   const PadContactSite site = pad_contact_site(po, PadLocation::kFlat);
@@ -209,6 +210,7 @@ BENCHMARK(BM_NeoHookeanPad25N)
     ->Args({15, 1})
     ->Args({40, 5})
     ->Args({40, 1})
+    ->Args({80, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
