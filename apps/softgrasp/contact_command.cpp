@@ -495,7 +495,6 @@ FingerModel make_finger(const ContactRequest& r) {
       fem::PadFingertipOptions o;
       o.location = r.location;
       o.material = r.material;
-      o.expected_force = f_max;
       const fem::PadContactSite site = fem::pad_contact_site(o, r.location);
       const double f_grade =
           r.approach ? hertz_force_at_approach(site.effective_radius, r.material, *r.approach)

@@ -99,8 +99,11 @@ TEST(FemHalfSolve, GramOfForwardHalfSolvesIsTheFlexibility) {
   const Eigen::MatrixXd flexibility = B.transpose() * X;  // bᵢᵀ K⁻¹ bⱼ by full solves
   const SparseCholesky::HalfSolve h = chol.forward(loads);
   ASSERT_EQ(h.values.rows(), static_cast<Eigen::Index>(h.rows.size()));
-  // pruning: a few surface loads reach only part of the factor
+#if SOFTGRASP_HAVE_CHOLMOD
+  // pruning: a few surface loads reach only part of the supernodal factor (Eigen's fallback
+  // returns every row)
   EXPECT_LT(h.rows.size(), static_cast<std::size_t>(k.lower.rows()));
+#endif
   EXPECT_TRUE(std::is_sorted(h.rows.begin(), h.rows.end()));
   const Eigen::MatrixXd gram = h.values.transpose() * h.values;
   EXPECT_LT((gram - flexibility).norm(), 1e-11 * flexibility.norm());

@@ -156,6 +156,10 @@ TEST(FemNewtonContact, StatusesAndRejections) {
   testing::expect_invalid([&] { newton.solve(plane_below_pole(), no); }, {"smoothing", "0.5"});
   testing::expect_invalid([] { NewtonContactSolver(testing::unit_cube({}), kMaterial); },
                           {"no fixed nodes"});
+  // every boundary node fixed: no contact candidate (the smoothed start would read an empty set)
+  testing::expect_invalid(
+      [] { NewtonContactSolver(testing::unit_cube({0, 1, 2, 3, 4, 5, 6, 7}), kMaterial); },
+      {"NewtonContactSolver", "every boundary node", "8 nodes"});
   EXPECT_STREQ(to_string(SolveStatus::kInvertedElement), "inverted_element");
   EXPECT_STREQ(to_string(ContactMethod::kSmoothed), "smoothed");
 }

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "fem/fem_test_meshes.hpp"
+#include "softgrasp/fem/friction_coupled.hpp"
 #include "softgrasp/fem/hertz.hpp"
 #include "softgrasp/fem/sphere_fingertip.hpp"
 
@@ -218,7 +219,8 @@ TEST(FemPlaneContact, PrescribedApproachGivesBackTheForce) {
   by_approach.normal_force = -1.0;  // unused when the approach is given
   const PlaneContactResult a = solver.solve(plane_below_pole(), by_approach);
   ASSERT_EQ(a.status, SolveStatus::kConverged);
-  EXPECT_EQ(a.approach, f.approach);
+  // the contact nodes sit on the plane at that approach (the gaps come from the displacement)
+  for (int node : a.patch.nodes) EXPECT_LE(std::abs(a.gap(node)), 1e-9 * f.approach) << node;
   EXPECT_NEAR(a.patch.normal_force, force, 1e-9 * force);
   EXPECT_EQ(a.patch.nodes, f.patch.nodes);
   EXPECT_LT((a.traction - f.traction).lpNorm<Eigen::Infinity>(), 1e-9 * force);
@@ -238,6 +240,10 @@ TEST(FemPlaneContact, PrescribedApproachGivesBackTheForce) {
   by_approach.approach = std::nan("");
   expect_invalid([&] { solver.solve(plane_below_pole(), by_approach); },
                  {"PlaneContactOptions.approach", "finite"});
+  // the friction-coupled solve needs the force: a prescribed approach is refused, not ignored
+  by_approach.approach = f.approach;
+  expect_invalid([&] { solver.solve(plane_below_pole(), by_approach, SlidingFriction{}); },
+                 {"PlaneContactOptions.approach", "friction-coupled", "prescribed force"});
 }
 
 TEST(FemPlaneContact, RejectsBadInput) {

@@ -74,7 +74,7 @@ struct TissuePressOptions {
 struct TissuePressPoint {
   double force = 0.0;  ///< prescribed F = Σλ_i (N)
   SolveStatus status = SolveStatus::kMaxIterations;
-  int iterations = 0;
+  int iterations = 0;  ///< Newton iterations, a failed warm-started try included
   double residual = 0.0;  ///< force residual ‖f_int − r_c‖∞ / F of the solve
   ElementKind element = ElementKind::kLinearTet;  ///< the element the solve used
   double approach = 0.0;       ///< δ (m): the plane's advance into the undeformed pad

@@ -47,6 +47,12 @@ FrictionCoupledResult LinearContactSolver::solve(const RigidPlane& plane,
                                                  const SlidingFriction& sliding) {
   validate(sliding);
   const auto t0 = std::chrono::steady_clock::now();
+  if (options.approach) {
+    throw InvalidInput(fmt::format(
+        "PlaneContactOptions.approach: the friction-coupled solve takes a prescribed force, got "
+        "approach {} m; unset it and give normal_force",
+        *options.approach));
+  }
   FrictionCoupledResult out;
   out.contact = solve(plane, options);  // validates the plane and options
   const PlaneContactResult base = out.contact;

@@ -92,19 +92,17 @@ namespace {
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
 // The reduced unknowns y of one Newton iteration: 3 per free node, 2 (the plane's tangents) per
-// node tied to the plane, and δ last; u = T y + u0.
+// node tied to the plane, and δ last: du = T dy (the tie itself is kept by projection).
 struct Reduction {
   Eigen::SparseMatrix<double> T;  // 3N × ny
-  Eigen::VectorXd u0;             // 3N
   Eigen::Index ny = 0;
   Eigen::Index delta_index = 0;
 };
 
 Reduction make_reduction(const TetMesh& mesh, const std::vector<char>& tied, const Vec3& m,
-                         const Vec3& t1, const Vec3& t2, const Eigen::VectorXd& d_node) {
+                         const Vec3& t1, const Vec3& t2) {
   Reduction r;
   const Eigen::Index n = mesh.num_nodes();
-  r.u0 = Eigen::VectorXd::Zero(3 * n);
   Triplets trip;
   Eigen::Index next = 0;
   std::vector<Eigen::Index> tied_nodes;
@@ -115,7 +113,6 @@ Reduction make_reduction(const TetMesh& mesh, const std::vector<char>& tied, con
         trip.emplace_back(3 * i + k, next, t1(k));
         trip.emplace_back(3 * i + k, next + 1, t2(k));
       }
-      r.u0.segment<3>(3 * i) = -d_node(i) * m;
       tied_nodes.push_back(i);
       next += 2;
     } else {
@@ -286,7 +283,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
     for (int it = 0; it < o.max_iterations; ++it) {
       ++result.iterations;
       // tie the active nodes to the plane
-      const Reduction red = make_reduction(mesh, tied, m, t1, t2, d_node);
+      const Reduction red = make_reduction(mesh, tied, m, t1, t2);
       for (Eigen::Index i = 0; i < n; ++i) {
         if (tied[static_cast<std::size_t>(i)]) {
           u.segment<3>(3 * i) -= (m.dot(u.segment<3>(3 * i)) - (delta - d_node(i))) * m;
@@ -387,25 +384,10 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
     result.gap(i) =
         m.dot(mesh.nodes().row(i).transpose() + u.segment<3>(3 * i) - plane.point) - delta;
   }
-  for (int c : s.candidates) {
-    result.traction(c) = lambda(c);
-    const bool contact = smooth ? lambda(c) / k_node(c) > result.gap(c)
-                                : tied[static_cast<std::size_t>(c)] && lambda(c) > 0.0;
-    result.in_contact[static_cast<std::size_t>(c)] = contact ? 1 : 0;
-  }
+  internal::set_contact_flags(s.candidates, lambda, k_node, tied, smooth, &result);
   if (status == SolveStatus::kConverged) {
-    // the patch indicator φ = k g − λ needs k of the contact's scale: an ANP K_ii grows with λ
-    // (∝ 1/(1 − 2ν)), which Hertz contact does not feel (it depends on E* only), and would pin
-    // the interpolated edge to the last contact node (−6 % on a at ν = 0.499); use linear tets of
-    // the same E* at min(ν, 0.3) instead (at ν ≤ 0.3: the linear-tet solves' own indicator)
-    const Eigen::SparseMatrix<double>* K_patch = &K;
-    if (anp) {
-      if (s.K_anp_indicator.size() == 0)
-        s.K_anp_indicator = assemble_stiffness(mesh, anp_equivalent(s.field, 0.3));
-      K_patch = &s.K_anp_indicator;
-    }
-    internal::measure_patch(mesh, *K_patch, m, plane.point, o.friction_coefficient, F_total,
-                            &result);
+    internal::measure_patch(mesh, s.patch_stiffness(anp), m, plane.point, o.friction_coefficient,
+                            F_total, &result);
   }
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

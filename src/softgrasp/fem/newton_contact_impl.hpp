@@ -57,6 +57,12 @@ struct NewtonContactSolver::Impl {
     for (int i : mesh.boundary_nodes()) {
       if (!mesh.is_fixed(i)) candidates.push_back(i);
     }
+    if (candidates.empty()) {
+      throw InvalidInput(fmt::format(
+          "NewtonContactSolver: every boundary node of the mesh is fixed ({} nodes); nothing can "
+          "touch the rigid body, free the contact surface",
+          mesh.num_nodes()));
+    }
     const Vec3 lo = mesh.nodes().colwise().minCoeff().transpose();
     const Vec3 hi = mesh.nodes().colwise().maxCoeff().transpose();
     length_scale = (hi - lo).norm();
@@ -67,6 +73,8 @@ struct NewtonContactSolver::Impl {
     if (K_anp.size() == 0) K_anp = assemble_stiffness(mesh, field, element);
     return K_anp;
   }
+  // The K of the patch indicator φ = k g − λ (below, after anp_equivalent).
+  const Eigen::SparseMatrix<double>& patch_stiffness(bool anp);
 };
 
 namespace internal {
@@ -84,6 +92,36 @@ inline MaterialField anp_equivalent(MaterialField field, double nu_cap) {
   for (ElasticMaterial& m : field.materials) m = anp_equivalent(m, nu_cap);
   return field;
 }
+
+// Traction and "in contact" of every candidate from a converged or final iterate: smoothed,
+// λ̃_i = λ_i/k_i > g_i (the indicator of eq. 7); active set, tied with λ_i > 0.
+inline void set_contact_flags(const std::vector<int>& candidates, const Eigen::VectorXd& lambda,
+                              const Eigen::VectorXd& k_node, const std::vector<char>& tied,
+                              bool smooth, PlaneContactResult* result) {
+  for (int c : candidates) {
+    const auto uc = static_cast<std::size_t>(c);
+    result->traction(c) = lambda(c);
+    const bool contact =
+        smooth ? lambda(c) / k_node(c) > result->gap(c) : tied[uc] && lambda(c) > 0.0;
+    result->in_contact[uc] = contact ? 1 : 0;
+  }
+}
+
+}  // namespace internal
+
+// The patch indicator needs k of the contact's scale: an ANP K_ii grows with λ (∝ 1/(1 − 2ν)),
+// which Hertz contact does not feel (it depends on E* only), and would pin the interpolated edge
+// to the last contact node (−6 % on a at ν = 0.499); the ANP solves use linear tets of the same
+// E* at min(ν, 0.3) instead (at ν ≤ 0.3: the linear-tet solves' own indicator), built once.
+inline const Eigen::SparseMatrix<double>& NewtonContactSolver::Impl::patch_stiffness(bool anp) {
+  if (!anp) return K;
+  if (K_anp_indicator.size() == 0) {
+    K_anp_indicator = assemble_stiffness(mesh, internal::anp_equivalent(field, 0.3));
+  }
+  return K_anp_indicator;
+}
+
+namespace internal {
 
 // The checks of NewtonContactOptions shared by both solves (one-line InvalidInput naming the
 // field and value); num_nodes sizes external_load and warm_start.

@@ -342,13 +342,17 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
                                    idx[static_cast<std::size_t>(b)], C(a, b));
         }
       }
-      Eigen::SparseMatrix<double> Hc(ny, ny);
-      Hc.setFromTriplets(curvature.begin(), curvature.end());
-      ++result.linear_solves;
-      if (!cholesky.factorize(lower(Eigen::SparseMatrix<double>(H + Hc)))) {
-        // the surface's curvature term made it indefinite: the Gauss–Newton Hessian instead
+      bool factorized = false;
+      if (with_curvature) {
+        Eigen::SparseMatrix<double> Hc(ny, ny);
+        Hc.setFromTriplets(curvature.begin(), curvature.end());
         ++result.linear_solves;
-        if (!with_curvature || !cholesky.factorize(lower(H))) {
+        factorized = cholesky.factorize(lower(Eigen::SparseMatrix<double>(H + Hc)));
+      }
+      if (!factorized) {
+        // no curvature term yet, or it made the matrix indefinite: the Gauss–Newton Hessian
+        ++result.linear_solves;
+        if (!cholesky.factorize(lower(H))) {
           status = SolveStatus::kFactorizationFailed;
           break;
         }
@@ -407,24 +411,12 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
     result.gap(i) = sp.signed_distance;
     result.contact_normal.row(i) = sp.normal.transpose();
   }
-  for (int c : s.candidates) {
-    const std::size_t uc = static_cast<std::size_t>(c);
-    result.traction(c) = lambda(c);
-    const bool contact =
-        smooth ? lambda(c) / k_node(c) > result.gap(c) : tied[uc] && lambda(c) > 0.0;
-    result.in_contact[uc] = contact ? 1 : 0;
-  }
+  internal::set_contact_flags(s.candidates, lambda, k_node, tied, smooth, &result);
   if (status == SolveStatus::kConverged) {
-    // the patch indicator's k of the contact's scale (see the plane solve)
-    const Eigen::SparseMatrix<double>* K_patch = &s.K;
-    if (anp) {
-      if (s.K_anp_indicator.size() == 0)
-        s.K_anp_indicator = assemble_stiffness(mesh, internal::anp_equivalent(s.field, 0.3));
-      K_patch = &s.K_anp_indicator;
-    }
     const internal::PatchGeometry geometry =
         internal::displaced_surface_geometry(surface, d, delta, result);
-    internal::measure_patch(mesh, *K_patch, geometry, o.friction_coefficient, F_total, &result);
+    internal::measure_patch(mesh, s.patch_stiffness(anp), geometry, o.friction_coefficient,
+                            F_total, &result);
   }
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

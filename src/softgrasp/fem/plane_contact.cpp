@@ -377,7 +377,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
       result.status = SolveStatus::kConverged;
       break;
     }
-    if (next.empty()) {  // cannot happen with Σλ = F > 0; keep the closest node
+    if (next.empty()) {  // all λ ≤ 0 (not with Σλ = F > 0): keep the closest node
       next.push_back(active.front());
     }
     // a repeated active set means PDAS cycles: from then on drop one node per iteration
@@ -403,7 +403,8 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
   const Eigen::VectorXd u_free = s.cholesky.solve(f);
   ++result.linear_solves;
   s.set_plane_state(u_free, m, plane.point, delta, &result);
-  s.set_residuals(f, F, delta, &result);
+  // a failed prescribed-approach solve may carry no force: scale its residuals by 1 N, not 0
+  s.set_residuals(f, F > 0.0 ? F : 1.0, delta, &result);
 
   // contact patch
   if (result.status == SolveStatus::kConverged) {

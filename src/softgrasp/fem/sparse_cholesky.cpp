@@ -43,22 +43,6 @@ void SparseCholesky::add_transposed_product(const Eigen::Ref<const Eigen::Matrix
 #endif
 }
 
-Eigen::MatrixXd SparseCholesky::transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                                                   const Eigen::Ref<const Eigen::MatrixXd>& B) {
-  Eigen::MatrixXd C(A.cols(), B.cols());
-#if SOFTGRASP_HAVE_BLAS
-  const auto m = static_cast<int>(A.cols()), n = static_cast<int>(B.cols());
-  const auto k = static_cast<int>(A.rows());
-  if (m == 0 || n == 0) return C;
-  if (k == 0) return Eigen::MatrixXd::Zero(m, n);
-  const auto lda = static_cast<int>(A.outerStride()), ldb = static_cast<int>(B.outerStride());
-  const double one = 1.0, zero = 0.0;
-  dgemm_("T", "N", &m, &n, &k, &one, A.data(), &lda, B.data(), &ldb, &zero, C.data(), &m);
-#else
-  C.noalias() = A.transpose() * B;
-#endif
-  return C;
-}
 
 #if SOFTGRASP_HAVE_CHOLMOD
 namespace {

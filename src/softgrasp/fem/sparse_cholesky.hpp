@@ -75,10 +75,6 @@ class SparseCholesky {
   static void add_transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                      const Eigen::Ref<const Eigen::MatrixXd>& B,
                                      Eigen::Ref<Eigen::MatrixXd> C);
-  /// AᵀB of two dense blocks with the same rows (the Gram products of half solves), through
-  /// the BLAS under CHOLMOD when the build has it.
-  static Eigen::MatrixXd transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                                            const Eigen::Ref<const Eigen::MatrixXd>& B);
   static const char* name() {
 #if SOFTGRASP_HAVE_CHOLMOD
     return "CHOLMOD supernodal LLt";

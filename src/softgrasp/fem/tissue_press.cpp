@@ -175,6 +175,13 @@ TissuePress press_tissue(const TetMesh& mesh, const Vec3& pad_point, const Vec3&
           1, static_cast<int>(std::ceil((force - previous_force) / options.load_step_force - 1e-9)));
       r = solver.solve(out.plane, w);
     }
+    // a failed warm start is retried from rest; its work still counts in the point's cost
+    int failed_iterations = 0;
+    double failed_seconds = 0.0;
+    if (warm && r.status != SolveStatus::kConverged) {
+      failed_iterations = r.iterations;
+      failed_seconds = r.solve_seconds;
+    }
     if (!warm || r.status != SolveStatus::kConverged) r = solver.solve(out.plane, o);
     if (options.warm_start && r.status == SolveStatus::kConverged) {
       previous = r;
@@ -183,10 +190,10 @@ TissuePress press_tissue(const TetMesh& mesh, const Vec3& pad_point, const Vec3&
     TissuePressPoint p;
     p.force = force;
     p.status = r.status;
-    p.iterations = r.iterations;
+    p.iterations = r.iterations + failed_iterations;
     p.residual = r.residual;
     p.element = r.element;
-    p.solve_seconds = r.solve_seconds;
+    p.solve_seconds = r.solve_seconds + failed_seconds;
     if (r.status == SolveStatus::kConverged) measure(solver.mesh(), out.plane, r, options, p);
     out.points.push_back(std::move(p));
     if (options.keep_solutions) out.solutions.push_back(std::move(r));
