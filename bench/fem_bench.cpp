@@ -10,7 +10,12 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <limits>
 #include <vector>
+
+#ifdef SOFTGRASP_HAVE_UMFPACK
+#include <Eigen/UmfPackSupport>
+#endif
 
 #include "factorization_reference.hpp"
 #include "softgrasp/fem/force_sweep.hpp"
@@ -89,7 +94,8 @@ void warm_up_factorization() {
 
 // Linear, frictionless: construction (stiffness + its factorization) and the contact solve.
 void linear_case(benchmark::State& state, const TetMesh& mesh, const RigidPlane& plane,
-                 double force) {
+                 double force,
+                 std::size_t direct_set_limit = PlaneContactOptions{}.direct_set_limit) {
   warm_up_factorization();
   for (auto _ : state) {
     const Clock::time_point t0 = Clock::now();
@@ -97,6 +103,7 @@ void linear_case(benchmark::State& state, const TetMesh& mesh, const RigidPlane&
     LinearContactSolver solver(mesh, ElasticMaterial{kE, kNu});
     PlaneContactOptions o;
     o.normal_force = force;
+    o.direct_set_limit = direct_set_limit;
     const PlaneContactResult r = solver.solve(plane, o);
     const double total = seconds_since(t0);
     const double cpu_total = process_cpu_seconds() - c0;
@@ -120,12 +127,106 @@ void BM_LinearSphere(benchmark::State& state) {
   const double n = static_cast<double>(state.range(0)) / 10.0;
   linear_case(state, sphere_mesh(n), sphere_plane(), kF);
 }
-// n = 1 ≈ 1.4k nodes, n = 6 ≈ 9.3k, n = 12 ≈ 24k (1.2k contact nodes); n = 20 ≈ 59k has 4k
-// contact nodes and takes ≈ 20 min here (docs/performance.md): add ->Arg(200) to run it
+// n = 1 ≈ 1.4k nodes, n = 6 ≈ 9.3k, n = 12 ≈ 24k (1.2k contact nodes)
 BENCHMARK(BM_LinearSphere)->Arg(10)->Arg(60)->Arg(120)->Iterations(1)->Unit(benchmark::kSecond);
+// The same with the contact set solved by projected CG above `limit` nodes (0: always;
+// PlaneContactOptions::direct_set_limit), Args({10·n, limit}).
+void BM_LinearSphereCg(benchmark::State& state) {
+  const double n = static_cast<double>(state.range(0)) / 10.0;
+  linear_case(state, sphere_mesh(n), sphere_plane(), kF, static_cast<std::size_t>(state.range(1)));
+}
+BENCHMARK(BM_LinearSphereCg)
+    ->Args({60, 0})
+    ->Args({120, 0})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+// n = 20 ≈ 59k nodes with 4k contact nodes (≈ 2 min): skipped by `--benchmark_filter=-Large`,
+// run alone with `--benchmark_filter=Large`; limit 100000 = always the direct route
+BENCHMARK(BM_LinearSphereCg)
+    ->Name("BM_LinearSphereLarge")
+    ->Args({200, static_cast<long>(PlaneContactOptions{}.direct_set_limit)})
+    ->Args({200, 0})
+    ->Args({200, 100000})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+#ifdef SOFTGRASP_HAVE_UMFPACK
+// The fitting factorization of the friction-coupled problem (issue 3 item 9): with the slip
+// directions v̂ and the active set A of the solution frozen, the uncondensed system
+//   [K_ff  −B̃ᵀ  0] [u]   [  0  ]
+//   [ B     0  −1] [λ] = [−d_A ]      B̃ᵀ e_j = (m − μ v̂_j) at node j's DoFs, B = mᵀ rows,
+//   [ 0    1ᵀ   0] [δ]   [  F  ]
+// is unsymmetric (B̃ ≠ B): one sparse LU (UMFPACK) analysis + factorization + solve of it, the
+// least of 3 runs, in seconds (CPU in *cpu). *mismatch: max |λ_LU − λ| / F against the result.
+double unsymmetric_reference_seconds(const TetMesh& mesh, const Eigen::SparseMatrix<double>& K,
+                                     const FrictionCoupledResult& r, double mu, const Vec3& m,
+                                     const Vec3& plane_point, double force, double* cpu,
+                                     double* mismatch) {
+  std::vector<int> index(static_cast<std::size_t>(K.rows()), -1);
+  int n = 0;
+  for (Eigen::Index i = 0; i < mesh.num_nodes(); ++i) {
+    if (mesh.is_fixed(static_cast<int>(i))) continue;
+    for (int c = 0; c < 3; ++c) index[static_cast<std::size_t>(3 * i + c)] = n++;
+  }
+  std::vector<int> active;
+  for (Eigen::Index i = 0; i < mesh.num_nodes(); ++i) {
+    if (r.contact.in_contact[static_cast<std::size_t>(i)]) active.push_back(static_cast<int>(i));
+  }
+  const int na = static_cast<int>(active.size());
+  const int size = n + na + 1;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int col = 0; col < K.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
+      const int row = index[static_cast<std::size_t>(it.row())];
+      const int c = index[static_cast<std::size_t>(it.col())];
+      if (row >= 0 && c >= 0) entries.emplace_back(row, c, it.value());
+    }
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
+  for (int a = 0; a < na; ++a) {
+    const int node = active[static_cast<std::size_t>(a)];
+    const Vec3 load = m - mu * r.slip_direction.row(node).transpose();
+    for (int k = 0; k < 3; ++k) {
+      const int dof = index[static_cast<std::size_t>(3 * node + k)];
+      if (dof < 0) continue;
+      entries.emplace_back(dof, n + a, -load(k));
+      entries.emplace_back(n + a, dof, m(k));
+    }
+    entries.emplace_back(n + a, n + na, -1.0);
+    entries.emplace_back(n + na, n + a, 1.0);
+    rhs(n + a) = -m.dot(mesh.nodes().row(node).transpose() - plane_point);
+  }
+  rhs(n + na) = force;
+  Eigen::SparseMatrix<double> A(size, size);
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  double best = std::numeric_limits<double>::infinity();
+  double best_cpu = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd x;
+  for (int run = 0; run < 3; ++run) {
+    const Clock::time_point t0 = Clock::now();
+    const double c0 = process_cpu_seconds();
+    Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
+    lu.compute(A);
+    x = lu.solve(rhs);
+    benchmark::DoNotOptimize(x.data());
+    best_cpu = std::min(best_cpu, process_cpu_seconds() - c0);
+    best = std::min(best, seconds_since(t0));
+  }
+  double worst = 0.0;
+  for (int a = 0; a < na; ++a) {
+    const int node = active[static_cast<std::size_t>(a)];
+    worst = std::max(worst, std::abs(x(n + a) - r.contact.traction(node)) / force);
+  }
+  *cpu = best_cpu;
+  *mismatch = worst;
+  return best;
+}
+#endif
 
 // Friction-coupled torsion (friction_coupled.hpp) on the same sphere meshes: the frictionless
-// solve plus the unsymmetric active set and its slip/COR updates, against the same reference.
+// solve plus the unsymmetric active set and its slip/COR updates, against the same reference
+// and (UMFPACK builds) against one sparse LU of the frozen unsymmetric system.
 void BM_CoupledTorsionSphere(benchmark::State& state) {
   const double n = static_cast<double>(state.range(0)) / 10.0;
   const TetMesh mesh = sphere_mesh(n);
@@ -136,9 +237,18 @@ void BM_CoupledTorsionSphere(benchmark::State& state) {
     o.friction_coefficient = 0.5;
     const FrictionCoupledResult r = solver.solve(sphere_plane(), o, SlidingFriction{});
     const double reference = reference_seconds(solver.mesh(), solver.stiffness());
-    report(state, solver.mesh(), solver.factorization_seconds() + r.contact.solve_seconds,
-           reference, r.contact);
+    const double ours = solver.factorization_seconds() + r.contact.solve_seconds;
+    report(state, solver.mesh(), ours, reference, r.contact);
     state.counters["updates"] = r.updates;
+#ifdef SOFTGRASP_HAVE_UMFPACK
+    double lu_cpu = 0.0, mismatch = 0.0;
+    const double lu = unsymmetric_reference_seconds(solver.mesh(), solver.stiffness(), r,
+                                                    o.friction_coefficient, Vec3::UnitZ(),
+                                                    sphere_plane().point, kF, &lu_cpu, &mismatch);
+    state.counters["lu_reference_seconds"] = lu;
+    state.counters["ratio_to_lu"] = ours / lu;
+    state.counters["lu_lambda_mismatch"] = mismatch;  // the frozen system's λ against ours, /F
+#endif
   }
 }
 BENCHMARK(BM_CoupledTorsionSphere)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
@@ -213,6 +323,12 @@ BENCHMARK(BM_NeoHookeanPad25N)
     ->Args({80, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+// n = 12 ≈ 50k nodes (`--benchmark_filter=Large`, skipped by `-Large`)
+BENCHMARK(BM_NeoHookeanPad25N)
+    ->Name("BM_NeoHookeanPad25NLarge")
+    ->Args({120, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 // A force sweep of the linear sphere: every point after the first reuses the factorization and
 // the flexibility columns; the counters give the worst and mean later-point ratio.
@@ -240,6 +356,12 @@ void BM_LinearSphereSweep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LinearSphereSweep)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond);
+// 59k nodes, later points through projected CG (`--benchmark_filter=Large`)
+BENCHMARK(BM_LinearSphereSweep)
+    ->Name("BM_LinearSphereSweepLarge")
+    ->Arg(200)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace softgrasp::fem

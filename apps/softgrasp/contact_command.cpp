@@ -346,8 +346,15 @@ ContactRequest parse_request(const ContactArgs& a) {
     reject("--smoothing",
            fmt::format("only used with --contact-method smoothed, got {}", a.smoothing));
   }
+  // a prescribed approach gives one force, the result: the options that need forces refuse it
+  const auto approach_refuses = [&](const char* option) {
+    reject("--approach", fmt::format("--coupled-friction, --limit-surface and --mujoco-force take "
+                                     "forces, got {}; give --force instead",
+                                     option));
+  };
   // exports
   if (!a.mujoco_force.empty()) {
+    if (r.approach) approach_refuses("--mujoco-force");
     const double f = parse_positive("--mujoco-force", a.mujoco_force, " (N)");
     const auto [lo, hi] = std::minmax_element(r.forces.begin(), r.forces.end());
     if (f < *lo || f > *hi) {
@@ -383,23 +390,9 @@ ContactRequest parse_request(const ContactArgs& a) {
     reject(r.coupled_friction ? "--coupled-friction" : "--limit-surface",
            "reports its results in the JSON output: add --json");
   }
-  if (r.approach) {
-    const auto approach_needs = [&](const std::string& what) {
-      reject("--approach", fmt::format("the prescribed approach is solved by the linear active set "
-                                       "against a plane only: {}",
-                                       what));
-    };
-    if (r.uses_newton()) {
-      approach_needs("drop --material neo-hookean / --contact-method smoothed / the anp element "
-                     "(linear tets, ν ≤ 0.45)");
-    }
-    if (r.body.shape != fem::RigidSurfaceShape::kPlane) {
-      approach_needs(fmt::format("got --surface {}", r.body.text));
-    }
-    if (r.coupled_friction || r.limit_surface || r.mujoco_force) {
-      approach_needs("--coupled-friction, --limit-surface and --mujoco-force take forces");
-    }
-  }
+  // a prescribed approach works with every solver, material, contact method and --surface
+  if (r.approach && r.coupled_friction) approach_refuses("--coupled-friction");
+  if (r.approach && r.limit_surface) approach_refuses("--limit-surface");
   return r;
 }
 
@@ -469,14 +462,30 @@ double hertz_force_at_approach(double radius, const fem::ElasticMaterial& m, dou
   return 4.0 / 3.0 * e_star * std::sqrt(radius) * std::pow(delta, 1.5);
 }
 
+// The Hertz radius of a finger of radius R1 against the --surface body (REFERENCES §3): a plane
+// R1; a ball 1/R = 1/R1 + 1/R2; a cylinder √(R1 R') with 1/R' = 1/R1 + 1/Rc (the circular
+// approximation of the elliptical contact). Grades the mesh of a prescribed approach.
+double two_body_radius(double finger_radius, const RigidBodyRequest& body) {
+  switch (body.shape) {
+    case fem::RigidSurfaceShape::kPlane:
+      return finger_radius;
+    case fem::RigidSurfaceShape::kSphere:
+      return 1.0 / (1.0 / finger_radius + 1.0 / body.radius);
+    case fem::RigidSurfaceShape::kCylinder:
+      return std::sqrt(finger_radius / (1.0 / finger_radius + 1.0 / body.radius));
+  }
+  return finger_radius;
+}
+
 FingerModel make_finger(const ContactRequest& r) {
   const double f_max = *std::max_element(r.forces.begin(), r.forces.end());
   switch (r.finger) {
     case FingerKind::kSphere: {
       fem::SphereFingertipOptions o;
       o.radius = r.radius;
-      const double f_grade =
-          r.approach ? hertz_force_at_approach(r.radius, r.material, *r.approach) : f_max;
+      const double f_grade = r.approach ? hertz_force_at_approach(two_body_radius(r.radius, r.body),
+                                                                  r.material, *r.approach)
+                                        : f_max;
       const double a = std::min(
           r.radius,
           fem::hertz_sphere_on_plane(r.radius, r.material.youngs_modulus,
@@ -497,7 +506,8 @@ FingerModel make_finger(const ContactRequest& r) {
       o.material = r.material;
       const fem::PadContactSite site = fem::pad_contact_site(o, r.location);
       const double f_grade =
-          r.approach ? hertz_force_at_approach(site.effective_radius, r.material, *r.approach)
+          r.approach ? hertz_force_at_approach(two_body_radius(site.effective_radius, r.body),
+                                               r.material, *r.approach)
                      : f_max;
       o.expected_force = f_grade;
       const double a = fem::hertz_sphere_on_plane(site.effective_radius, r.material.youngs_modulus,
@@ -558,13 +568,34 @@ class ContactSolver {
     return newton_->solve(plane, newton_options(force));
   }
 
-  // The plane advanced by a prescribed δ (linear solver; parse_request rejects the rest).
+  // The plane advanced by a prescribed δ: Σλ the result (either solver).
   PlaneContactResult solve_at_approach(const fem::RigidPlane& plane, double approach) {
+    if (newton_) {
+      fem::NewtonContactOptions o = newton_options(1.0);
+      o.approach = approach;
+      return newton_->solve(plane, o);
+    }
     fem::PlaneContactOptions o;
     o.approach = approach;
     o.friction_coefficient = request_.mu;
     if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
     return linear_->solve(plane, o);
+  }
+
+  // A curved rigid body moved by a prescribed δ along `direction`: Σλ_i (m_i·d) the result.
+  PlaneContactResult solve_at_approach(const fem::RigidSurface& body, const Vec3& direction,
+                                       double approach) {
+    if (newton_) {
+      fem::NewtonContactOptions o = newton_options(1.0);
+      o.approach = approach;
+      return newton_->solve(body, direction, o);
+    }
+    fem::SurfaceContactOptions o;
+    o.approach = approach;
+    o.friction_coefficient = request_.mu;
+    o.approach_direction = direction;
+    if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
+    return linear_->solve(body, o);
   }
 
   fem::NewtonContactOptions newton_options(double force) const {
@@ -999,8 +1030,8 @@ CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& a) {
   force->excludes(forces);
   CLI::Option* approach = cmd->add_option(
       "--approach", a.approach,
-      "prescribed approach D (m) > 0 instead of a force: the plane advances by D from first "
-      "touch, the normal force is the result (linear active set, planes)");
+      "prescribed approach D (m) > 0 instead of a force: the rigid body advances by D from first "
+      "touch, the normal force is the result (every solver and --surface)");
   approach->excludes(force);
   approach->excludes(forces);
   add_text_option(cmd, "--resolution", a.resolution,
@@ -1054,20 +1085,30 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
     const double f = r.forces[i];
     const Clock::time_point t0 = Clock::now();
     Sample s{f,
-             r.approach       ? solver.solve_at_approach(plane, *r.approach)
-             : curved         ? solver.solve(body, plane.normal, f)
-                              : solver.solve(plane, f),
+             r.approach ? (curved ? solver.solve_at_approach(body, plane.normal, *r.approach)
+                                  : solver.solve_at_approach(plane, *r.approach))
+             : curved   ? solver.solve(body, plane.normal, f)
+                        : solver.solve(plane, f),
              0.0, std::nullopt, nullptr};
     s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     if (r.approach && s.result.status != SolveStatus::kConverged) {
       fmt::print(err,
                  "softgrasp: contact: solver did not converge at approach {:g} m: status {}, {} "
-                 "iterations, residual {:.3g}; try more --max-iterations\n",
+                 "iterations, residual {:.3g}; try more --max-iterations or --load-steps\n",
                  *r.approach, fem::to_string(s.result.status), s.result.iterations,
                  s.result.residual);
       return kExitNotConverged;
     }
-    if (r.approach) s.force = s.result.patch.normal_force;  // F = Σλ, the result
+    if (r.approach) {
+      // F, the result: Σλ on a plane, the force along d = m against a curved body, Σλ_i (m_i·d)
+      s.force = s.result.patch.normal_force;
+      if (curved) {
+        const Vec3 d = plane.normal.normalized();
+        s.force = 0.0;
+        for (Eigen::Index node = 0; node < s.result.traction.size(); ++node)
+          s.force += s.result.traction(node) * s.result.contact_normal.row(node).dot(d.transpose());
+      }
+    }
     if (s.result.status != SolveStatus::kConverged) {
       fmt::print(err,
                  "softgrasp: contact: solver did not converge at F = {:g} N: status {}, {} "

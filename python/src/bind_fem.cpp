@@ -282,7 +282,8 @@ void bind_surfaces(py::module_& m) {
       .def_readwrite("max_linearizations", &S::max_linearizations,
                      d::SurfaceContactOptions_max_linearizations)
       .def_readwrite("geometry_tolerance", &S::geometry_tolerance,
-                     d::SurfaceContactOptions_geometry_tolerance);
+                     d::SurfaceContactOptions_geometry_tolerance)
+      .def_readwrite("approach", &S::approach, d::SurfaceContactOptions_approach);
   def_vec3(options, "approach_direction", &S::approach_direction,
            d::SurfaceContactOptions_approach_direction);
 }
@@ -304,7 +305,10 @@ void bind_results(py::module_& m) {
       .def_readwrite("normal_force", &O::normal_force, d::PlaneContactOptions_normal_force)
       .def_readwrite("friction_coefficient", &O::friction_coefficient,
                      d::PlaneContactOptions_friction_coefficient)
-      .def_readwrite("max_iterations", &O::max_iterations, d::PlaneContactOptions_max_iterations);
+      .def_readwrite("max_iterations", &O::max_iterations, d::PlaneContactOptions_max_iterations)
+      .def_readwrite("approach", &O::approach, d::PlaneContactOptions_approach)
+      .def_readwrite("direct_set_limit", &O::direct_set_limit,
+                     d::PlaneContactOptions_direct_set_limit);
   using P = ContactPatch;
   py::class_<P>(m, "ContactPatch", d::ContactPatch)
       .def_readonly("nodes", &P::nodes, d::ContactPatch_nodes)
@@ -407,7 +411,8 @@ void bind_solvers(py::module_& m) {
       .def_readwrite("smoothing", &O::smoothing, n::NewtonContactOptions_smoothing)
       .def_readwrite("load_steps", &O::load_steps, n::NewtonContactOptions_load_steps)
       .def_readwrite("max_iterations", &O::max_iterations, n::NewtonContactOptions_max_iterations)
-      .def_readwrite("tolerance", &O::tolerance, n::NewtonContactOptions_tolerance);
+      .def_readwrite("tolerance", &O::tolerance, n::NewtonContactOptions_tolerance)
+      .def_readwrite("approach", &O::approach, n::NewtonContactOptions_approach);
   py::class_<LockedNewtonSolver>(m, "NewtonContactSolver", n::NewtonContactSolver)
       .def(py::init([](const TetMesh& mesh, const ElasticMaterial& material) {
              py::gil_scoped_release release;

@@ -130,6 +130,21 @@ def test_sphere_contact_solve(sphere):
     assert sweep.points[1].e_z == pytest.approx(r.patch.e_z, rel=1e-9)  # same solve
     np.testing.assert_array_equal(sweep.column("normal_force"), [0.25, 0.5])
 
+    # Prescribed approach: the force solve's δ gives its force back (same equations: round-off);
+    # the projected-CG route for large sets (direct_set_limit=0) gives the same contact to its
+    # tolerance (1e-8 δ on the gaps, docs/fem.md).
+    at = solver.solve(plane, fem.PlaneContactOptions(approach=r.approach))
+    assert at.status == fem.SolveStatus.kConverged
+    assert at.patch.normal_force == pytest.approx(force, rel=1e-9)
+    cg = solver.solve(plane, fem.PlaneContactOptions(normal_force=force, direct_set_limit=0))
+    assert cg.status == fem.SolveStatus.kConverged and cg.patch.nodes == r.patch.nodes
+    assert cg.approach == pytest.approx(r.approach, rel=1e-7)
+    assert fem.PlaneContactOptions().approach is None
+    with pytest.raises(ValueError, match="sweep_forces: options.approach"):
+        fem.sweep_forces(solver, plane, [0.25], fem.PlaneContactOptions(approach=r.approach))
+    with pytest.raises(ValueError, match="does not reach the finger"):
+        solver.solve(plane, fem.PlaneContactOptions(approach=-1e-3))
+
     with pytest.raises(ValueError):
         solver.solve(plane, fem.PlaneContactOptions(normal_force=-1.0))
     with pytest.raises(ValueError, match=r"^point must have shape \(3,\), got \(2,\)$"):
@@ -162,6 +177,16 @@ def test_curved_surface_and_newton(sphere):
                       fem.PlaneContactOptions(normal_force=0.2))
     # Two different linear solvers on the same problem: same patch to solver tolerance.
     assert rn.patch.e_z == pytest.approx(rl.patch.e_z, rel=1e-6)
+    # Prescribed approach in the Newton and the curved solves: the force comes back to solver
+    # tolerance (Newton 1e-9 F per DoF; curved geometry tolerance 1e-10).
+    at = newton.solve(fem.RigidPlane([0, 0, -R], [0, 0, 1]),
+                      fem.NewtonContactOptions(approach=rn.approach,
+                                               material_model=fem.MaterialModel.kLinear))
+    assert at.status == fem.SolveStatus.kConverged
+    assert at.patch.normal_force == pytest.approx(0.2, rel=1e-6)
+    rb = solver.solve(ball, fem.SurfaceContactOptions(approach=r.approach))
+    assert rb.status == fem.SolveStatus.kConverged
+    assert rb.patch.normal_force == pytest.approx(r.patch.normal_force, rel=1e-7)
     with pytest.raises(ValueError):
         newton.solve(fem.RigidPlane(), fem.NewtonContactOptions(load_steps=0))
     with pytest.raises(ValueError):  # no fixed nodes

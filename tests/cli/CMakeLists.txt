@@ -32,6 +32,9 @@ target_link_libraries(test_cli_contact_newton_surface PRIVATE softgrasp_cli)
 # `softgrasp contact --contact-method smoothed --surface sphere:R|cylinder:R` (issue 3 item 4).
 softgrasp_add_test(test_cli_contact_smoothed_surface contact_smoothed_surface_test.cpp)
 target_link_libraries(test_cli_contact_smoothed_surface PRIVATE softgrasp_cli)
+# `softgrasp contact --approach D` with the Newton solver and curved bodies (issue 3 item 4).
+softgrasp_add_test(test_cli_contact_approach contact_approach_test.cpp)
+target_link_libraries(test_cli_contact_approach PRIVATE softgrasp_cli)
 # `softgrasp contact --coupled-friction` through the Newton solver (neo-Hookean, ANP; issue 3).
 softgrasp_add_test(test_cli_contact_coupled contact_coupled_newton_test.cpp)
 target_link_libraries(test_cli_contact_coupled PRIVATE softgrasp_cli)

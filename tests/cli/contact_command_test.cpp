@@ -386,11 +386,6 @@ INSTANTIATE_TEST_SUITE_P(
         Rejection{"force_and_range", {"--force", "1", "--forces", "1:2:3"}, "--force excludes --forces"},
         Rejection{"negative_approach", {"--approach", "-1e-5"}, "--approach: must be > 0 (m), got -1e-5"},
         Rejection{"approach_and_force", {"--approach", "5e-5", "--force", "1"}, "--force excludes --approach"},
-        Rejection{"approach_newton", {"--approach", "5e-5", "--material", "neo-hookean"},
-                  "--approach: the prescribed approach is solved by the linear active set against "
-                  "a plane only: drop --material neo-hookean"},
-        Rejection{"approach_curved", {"--approach", "5e-5", "--surface", "sphere:0.02"},
-                  "against a plane only: got --surface sphere:0.02"},
         Rejection{"approach_coupled", {"--approach", "5e-5", "--coupled-friction", "--json"},
                   "--coupled-friction, --limit-surface and --mujoco-force take forces"},
         Rejection{"unknown_location", {"--finger", "pad", "--location", "side"},

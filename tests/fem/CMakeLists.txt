@@ -31,6 +31,7 @@ softgrasp_add_test(test_fem_human tissue_press_test.cpp pressure_profile_test.cp
 
 # sliding friction that deforms the finger (issue 3 item 4): the unsymmetric active set
 softgrasp_add_test(test_fem_friction friction_coupled_test.cpp)
+target_include_directories(test_fem_friction PRIVATE ${PROJECT_SOURCE_DIR}/src)  # pressure_mean
 # the same through the Newton solver (neo-Hookean, ANP): friction as a lagged dead load
 softgrasp_add_test(test_fem_friction_newton friction_coupled_newton_test.cpp)
 # the same against curved rigid bodies (ball, cylinder): per-node tangent planes
@@ -41,17 +42,19 @@ softgrasp_add_test(test_fem_newton_hooks newton_hooks_test.cpp)
 softgrasp_add_test(test_fem_newton_surface newton_surface_test.cpp)
 # the smoothed eq. (7) against curved rigid bodies, checked against the active set (issue 3 item 4)
 softgrasp_add_test(test_fem_newton_surface_smoothed newton_surface_smoothed_test.cpp)
+# prescribed approach in the condensed curved and the Newton solves (issue 3 item 4)
+softgrasp_add_test(test_fem_prescribed_approach newton_prescribed_approach_test.cpp)
 # the skin layer as an option of the press experiment (TissuePressOptions::skin), gmsh thumb
 softgrasp_add_test(test_fem_tissue_layers tissue_layers_test.cpp)
+# a two-layer column of tets against the closed form δ = F/A (h₁/E₁ + h₂/E₂) (issue 7 item 2)
+softgrasp_add_test(test_fem_layered_column layered_column_test.cpp)
 # Stiffness / tangent assembly through the per-mesh sparsity pattern (issue 3 item 9).
 softgrasp_add_test(test_fem_assembly assembly_test.cpp)
+target_include_directories(test_fem_assembly PRIVATE ${PROJECT_SOURCE_DIR}/src)  # free_lower
 # Half solves of the sparse factor for contact-node flexibilities (issue 3 item 9); the private
 # factorization header needs the library's CHOLMOD settings, as bench_fem does.
 softgrasp_add_test(test_fem_half_solve half_solve_test.cpp)
-target_include_directories(test_fem_half_solve PRIVATE ${PROJECT_SOURCE_DIR}/src)
-if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY AND SOFTGRASP_SUITESPARSECONFIG_LIBRARY)
-  target_compile_definitions(test_fem_half_solve PRIVATE SOFTGRASP_HAVE_CHOLMOD=1)
-  target_include_directories(test_fem_half_solve SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(test_fem_half_solve PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
-                        ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
-endif()
+softgrasp_use_private_factorization(test_fem_half_solve)
+# Projected conjugate gradients for large contact sets (issue 3 item 9): private header
+softgrasp_add_test(test_fem_projected_cg projected_cg_test.cpp)
+target_include_directories(test_fem_projected_cg PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "softgrasp/fem/material_field.hpp"
 #include "softgrasp/fem/neo_hookean.hpp"
 #include "softgrasp/fem/pad_fingertip.hpp"
+#include "softgrasp/fem/stiffness_pattern.hpp"  // private (src/): free_lower
 
 namespace softgrasp::fem {
 namespace {
@@ -121,6 +123,80 @@ TEST(FemAssembly, NeoHookeanTangentEqualsTripletAssembly) {
   EXPECT_EQ(energy_only.energy, body.energy);
   EXPECT_EQ((energy_only.force - body.force).lpNorm<Eigen::Infinity>(), 0.0);
   EXPECT_EQ(energy_only.tangent.nonZeros(), 0);
+}
+
+// free_index of the DoFs of the non-fixed nodes, minus the single DoFs in `also_fixed`.
+std::vector<int> free_dofs(const TetMesh& mesh, const std::vector<int>& also_fixed,
+                           Eigen::Index* num_free) {
+  std::vector<int> free_index(static_cast<std::size_t>(3 * mesh.num_nodes()), -1);
+  int next = 0;
+  for (Eigen::Index d = 0; d < 3 * mesh.num_nodes(); ++d) {
+    const bool fixed = mesh.is_fixed(static_cast<int>(d / 3)) ||
+                       std::find(also_fixed.begin(), also_fixed.end(), d) != also_fixed.end();
+    if (!fixed) free_index[static_cast<std::size_t>(d)] = next++;
+  }
+  *num_free = next;
+  return free_index;
+}
+
+// internal::free_lower against a dense extraction of K's free rows and columns, lower triangle:
+// the same values exactly (it only copies entries), a compressed matrix with sorted rows, every
+// entry on or below the diagonal, and as many entries as K stores in that block.
+void expect_free_lower(const Sparse& K, const std::vector<int>& free_index, Eigen::Index num_free) {
+  const Sparse L = internal::free_lower(K, free_index, num_free);
+  ASSERT_EQ(L.rows(), num_free);
+  ASSERT_EQ(L.cols(), num_free);
+  ASSERT_TRUE(L.isCompressed());
+  std::vector<Eigen::Index> free;  // free DoF k → its DoF
+  for (std::size_t d = 0; d < free_index.size(); ++d)
+    if (free_index[d] >= 0) free.push_back(static_cast<Eigen::Index>(d));
+  ASSERT_EQ(static_cast<Eigen::Index>(free.size()), num_free);
+  const Eigen::MatrixXd Kd(K);
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(num_free, num_free);
+  Eigen::Index stored = 0;
+  for (Eigen::Index c = 0; c < num_free; ++c) {
+    for (Eigen::Index r = c; r < num_free; ++r) expected(r, c) = Kd(free[r], free[c]);
+    for (Sparse::InnerIterator it(K, free[c]); it; ++it) {
+      const int fr = free_index[static_cast<std::size_t>(it.row())];
+      if (fr >= c) ++stored;
+    }
+  }
+  EXPECT_EQ(L.nonZeros(), stored);
+  for (Eigen::Index c = 0; c < num_free; ++c) {
+    Eigen::Index last = -1;
+    for (Sparse::InnerIterator it(L, c); it; ++it) {
+      EXPECT_GE(it.row(), c);
+      EXPECT_GT(it.row(), last) << "rows of column " << c << " not increasing";
+      last = it.row();
+    }
+  }
+  EXPECT_EQ((Eigen::MatrixXd(L) - expected).lpNorm<Eigen::Infinity>(), 0.0);
+}
+
+TEST(FemAssembly, FreeLowerEqualsDenseExtraction) {
+  const ElasticMaterial material{0.8e6, 0.3};
+  // the cube with fixed nodes at both ends and in the middle of the numbering (0, 3, 7), plus a
+  // single fixed DoF (node 5's y) inside a free node
+  const TetMesh cube = testing::unit_cube({0, 3, 7});
+  Eigen::Index num_free = 0;
+  std::vector<int> free_index = free_dofs(cube, {3 * 5 + 1}, &num_free);
+  ASSERT_EQ(num_free, 3 * 5 - 1);
+  expect_free_lower(assemble_stiffness(cube, material), free_index, num_free);
+  // nothing fixed: the whole lower triangle
+  const TetMesh loose = testing::unit_cube({});
+  free_index = free_dofs(loose, {}, &num_free);
+  ASSERT_EQ(num_free, 24);
+  expect_free_lower(assemble_stiffness(loose, material), free_index, num_free);
+  // the pad (its base fixed) with one more node fixed in the middle of the numbering
+  const TetMesh pad = small_pad();
+  std::vector<int> fixed = pad.fixed_nodes();
+  const int middle = static_cast<int>(pad.num_nodes() / 2);
+  ASSERT_FALSE(pad.is_fixed(middle));
+  fixed.push_back(middle);
+  const TetMesh pinned(pad.nodes(), pad.tets(), fixed);
+  free_index = free_dofs(pinned, {}, &num_free);
+  ASSERT_EQ(num_free, 3 * (pad.num_nodes() - static_cast<Eigen::Index>(fixed.size())));
+  expect_free_lower(assemble_stiffness(pinned, material), free_index, num_free);
 }
 
 }  // namespace

@@ -83,6 +83,9 @@ TEST(FemForceSweep, SweepAgainstARigidBallReusesBlocks) {
   // the second point pays only for the nodes that newly enter (3 solves each) and the final solve
   EXPECT_LT(p1.linear_solves, 3 * (p1.contact_nodes - p0.contact_nodes) + 3 * 64);
   expect_invalid([&] { sweep_forces(solver, ball, {}, options); }, {"sweep_forces", "empty"});
+  options.approach = 1e-5;  // a sweep prescribes forces: an approach is refused, not ignored
+  expect_invalid([&] { sweep_forces(solver, ball, {0.05}, options); },
+                 {"sweep_forces", "options.approach", "1e-05"});
 }
 
 TEST(FemForceSweep, RejectsBadForcesAndReportsStatusPerPoint) {
@@ -96,6 +99,10 @@ TEST(FemForceSweep, RejectsBadForcesAndReportsStatusPerPoint) {
   PlaneContactOptions options;
   expect_invalid([&] { sweep_forces(solver, top, {}, options); }, {"sweep_forces", "empty"});
   expect_invalid([&] { sweep_forces(solver, top, {1.0, -2.0}, options); }, {"forces[1]", "-2"});
+  PlaneContactOptions at_approach = options;
+  at_approach.approach = 2e-5;
+  expect_invalid([&] { sweep_forces(solver, top, {1.0}, at_approach); },
+                 {"sweep_forces", "options.approach", "2e-05"});
   options.max_iterations = 1;  // cannot converge: a status per point, not an exception
   const ForceSweep s = sweep_forces(solver, top, {0.5, 1.0}, options);
   ASSERT_EQ(s.points.size(), 2U);

@@ -3,10 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
+#include <vector>
 
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/friction.hpp"
+#include "softgrasp/fem/friction_coupled_internal.hpp"  // private (src/): pressure_mean
 #include "softgrasp/fem/hertz.hpp"
 #include "softgrasp/fem/sphere_fingertip.hpp"
 
@@ -229,6 +234,36 @@ TEST(FrictionCoupled, RejectsBadSlidingOptions) {
   f.options.normal_force = -1.0;
   EXPECT_THAT([&] { f.solver.solve(f.plane, f.options, SlidingFriction{}); },
               ::testing::ThrowsMessage<InvalidInput>(HasSubstr("normal_force: must be > 0")));
+}
+
+// The COR ↔ COP map's weighted mean (friction_coupled_internal.hpp): exact on a small case, and
+// no centre (no COR move, no settling) when Σλ ≤ 0. The solvers never reach that (they solve at
+// F = Σλ > 0), so the guard is tested directly.
+TEST(FrictionCoupled, PressureMeanWithoutPositivePressureHasNoCentre) {
+  const std::vector<Vec3> x = {Vec3(0, 0, 0), Vec3(1e-3, 0, 0), Vec3(0, 2e-3, 0)};
+  // (1 · x₀ + 3 · x₂) / 4 = (0, 1.5e-3, 0): exact in binary up to the rounding of 2e-3 (1 ulp)
+  const std::optional<Vec3> c = internal::pressure_mean(x, {0, 2}, Eigen::Vector2d(1.0, 3.0));
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR((*c - Vec3(0, 1.5e-3, 0)).norm(), 0.0, 1e-18);
+  EXPECT_FALSE(internal::pressure_mean(x, {}, Eigen::VectorXd()).has_value());
+  EXPECT_FALSE(internal::pressure_mean(x, {0, 1}, Eigen::Vector2d(1.0, -1.0)).has_value());
+  EXPECT_FALSE(internal::pressure_mean(x, {0, 1}, Eigen::Vector2d(-1.0, -2.0)).has_value());
+  EXPECT_FALSE(internal::pressure_mean(x, {0}, Eigen::VectorXd::Constant(1, std::nan("")))
+                   .has_value());
+
+  // the plane z = 0, COR at the COP; patch size 1 mm, approach 0
+  const SlidingFriction sliding;  // kRotation, center_at_pressure_center
+  internal::SlipIteration it(sliding, Vec3::UnitZ(), Vec3::Zero(), 1e-3, Vec3::Zero(), 0.0);
+  const double change = it.update_center(x, {0, 1}, Eigen::Vector2d(1.0, -1.0), 0.0);
+  EXPECT_EQ(change, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(it.center_residual(), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(it.center(), Vec3::Zero());  // kept
+  EXPECT_FALSE(it.settled(0.0, change));
+  // a positive pressure moves the COR to its centre again: (x₁ + x₂)/2, at distance √5/2 mm
+  const double moved = it.update_center(x, {1, 2}, Eigen::Vector2d(2.0, 2.0), 0.0);
+  EXPECT_NEAR((it.center() - Vec3(0.5e-3, 1e-3, 0)).norm(), 0.0, 1e-18);
+  EXPECT_NEAR(moved, std::sqrt(5.0) * 0.5e-3, 1e-18);
+  EXPECT_EQ(it.center_residual(), 0.0);
 }
 
 }  // namespace

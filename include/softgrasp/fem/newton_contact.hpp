@@ -1,11 +1,13 @@
 #pragma once
 /// @file
 /// Newton solver for frictionless plane contact of a linear or compressible neo-Hookean
-/// fingertip under a prescribed total normal force (paper Appendix I, eqs. 6–10: "Newton
+/// fingertip under a prescribed total normal force or a prescribed approach (paper Appendix I,
+/// eqs. 6–10: "Newton
 /// iteration ... non-linear dependencies of K on u"), with two contact methods: an exact active
 /// set inside Newton (default) and the paper's smoothed complementarity function eq. (7).
 
 #include <memory>
+#include <optional>
 
 #include "softgrasp/fem/linear_elasticity.hpp"
 #include "softgrasp/fem/material_field.hpp"
@@ -37,8 +39,18 @@ const char* to_string(ContactMethod method);
 /// Options of a Newton contact solve.
 struct NewtonContactOptions {
   /// F (N), > 0: Σλ_i against a RigidPlane; against a RigidSurface the force along the
-  /// approach direction d, F = Σλ_i (m_i·d) (as SurfaceContactOptions::normal_force)
+  /// approach direction d, F = Σλ_i (m_i·d) (as SurfaceContactOptions::normal_force). Unused
+  /// when `approach` is set.
   double normal_force = 1.0;
+  /// Prescribed approach instead of prescribed force (both contact methods, both materials,
+  /// planes and RigidSurfaces): the rigid body advances by this δ (m; a plane along m from its
+  /// `point`, a RigidSurface along d) and F (Σλ_i, or Σλ_i (m_i·d)) is the result. δ is then no
+  /// unknown: the −Fδ work term and the force equation are dropped, the load steps advance δ in
+  /// equal increments from the first touch (a warm start: from its δ) to this value, the force
+  /// residual is relative to the force carried, and smoothed ε = (smoothing · δ)². Must be finite
+  /// and exceed the first touch (the candidates' smallest distance along the approach direction,
+  /// touch_approach). Refused by solve_friction_coupled. Unset (the default): the force is given.
+  std::optional<double> approach;
   double friction_coefficient = 1.0;  ///< μ ≥ 0, for τ_max and e_z only
   MaterialModel material_model = MaterialModel::kNeoHookean;
   /// Element technology (element_kind.hpp): kAuto uses the locking-free averaged nodal pressure
@@ -49,8 +61,9 @@ struct NewtonContactOptions {
   /// eq. (7)'s ε = (smoothing · δ)², in (0, 0.1]. 1e-5 matches the active set to < 1e-5 on
   /// the Hertz test; 1e-3 lowers τ_max by 0.1 % (forces on nodes just off the patch).
   double smoothing = 1e-5;
-  /// The force is applied in this many equal increments, each solved from the previous one
-  /// (≥ 1; large neo-Hookean loads from rest need a few).
+  /// The force (a prescribed approach: the approach beyond first touch) is applied in this many
+  /// equal increments, each solved from the previous one (≥ 1; large neo-Hookean loads from rest
+  /// need a few).
   int load_steps = 1;
   int max_iterations = 60;  ///< Newton iterations per load step, ≥ 1
   double tolerance = 1e-9;  ///< on the force residual relative to F, in (0, 1e-3]
@@ -83,13 +96,16 @@ class NewtonContactSolver {
   NewtonContactSolver(NewtonContactSolver&&) noexcept;
   NewtonContactSolver& operator=(NewtonContactSolver&&) noexcept;
 
-  /// Solves f_int(u) = Σ_i λ_i m e_i (eq. 9), eq. 6 (or its smoothing, eq. 7–8) and Σλ_i = F.
+  /// Solves f_int(u) = Σ_i λ_i m e_i (eq. 9), eq. 6 (or its smoothing, eq. 7–8) and Σλ_i = F
+  /// (options.approach set: at the given δ, without the force equation; F = Σλ_i the result,
+  /// reported as patch.normal_force).
   /// `iterations` counts Newton iterations over all load steps (a neo-Hookean ANP solve adds
   /// those of its start, the linear ANP solve of the first load step); `residual` is the force
   /// residual ‖f_int − r_c‖∞ / F; `linear_solves` counts factorizations. `element` and
   /// `warning` of the result name the element used (options.element resolved by ν). Status
   /// kInvertedElement when no step shorter than 2⁻³⁰ keeps every tet's J > 0.
-  /// @throws InvalidInput on out-of-range options or a bad plane.
+  /// @throws InvalidInput on out-of-range options, a bad plane, or a prescribed approach that
+  /// does not reach the finger.
   PlaneContactResult solve(const RigidPlane& plane, const NewtonContactOptions& options);
 
   /// Frictionless contact with a rigid plane, ball or cylinder (rigid_surface.hpp) moved by δ d
@@ -107,12 +123,12 @@ class NewtonContactSolver {
   /// takes a Newton step on the reduced energy with the Hessian of the Lagrangian,
   /// Tᵀ(K_t − Σλ_i J_iᵀ∇²φ_i J_i)T (∇²φ = (I − m mᵀ)/ρ for a ball, (P − m mᵀ)/ρ for a cylinder, ρ
   /// the distance to the centre or axis; used once the force residual is < 1e-2 F, and dropped for
-  /// an iteration whose Hessian it would make indefinite); each line-search trial is projected back onto the surface before
-  /// its energy and validity are evaluated. λ_i = m_i·(f_int,i − f_ext,i); the set update and
-  /// convergence test are those of the plane solve (A ← {λ > 0} ∪ {g < 0} once the force
-  /// residual is below 1e-4 F; converged when the set is unchanged and the residual ‖·‖∞ of the
-  /// reduced gradient < tolerance·F). Neo-Hookean and ANP solves start from a linear solve as
-  /// the plane solve does (the condensed LinearContactSolver curved solve, or the linear ANP
+  /// an iteration whose Hessian it would make indefinite); each line-search trial is projected back
+  /// onto the surface before its energy and validity are evaluated. λ_i = m_i·(f_int,i − f_ext,i);
+  /// the set update and convergence test are those of the plane solve (A ← {λ > 0} ∪ {g < 0} once
+  /// the force residual is below 1e-4 F; converged when the set is unchanged and the residual ‖·‖∞
+  /// of the reduced gradient < tolerance·F). Neo-Hookean and ANP solves start from a linear solve
+  /// as the plane solve does (the condensed LinearContactSolver curved solve, or the linear ANP
   /// Newton solve); external_load, warm_start (F_start = Σλ_i (m_i·d) of the start) and
   /// load_steps work as for planes.
   ///
@@ -127,8 +143,11 @@ class NewtonContactSolver {
   /// g_i = φ(X_i + u_i − δ d) with the ε scaling of the plane solve (the same load step, shared),
   /// unknowns u, δ and λ; the Newton matrix includes the curvature term −λ_i ∇²φ_i (as the
   /// active set, once the force residual is < 1e-2 F). "In contact": λ̃_i > g_i.
+  /// With options.approach the body is moved by that δ along d (a plane: δ (m·d) along m) and
+  /// F = Σλ_i (m_i·d) is the result, as for planes.
   /// @throws InvalidInput on the options of the plane solve, a bad surface (validate), a
-  /// non-finite or zero approach direction, or a plane whose normal is not toward d (m·d ≤ 0).
+  /// non-finite or zero approach direction, a plane whose normal is not toward d (m·d ≤ 0), or
+  /// a prescribed approach that does not reach the finger.
   PlaneContactResult solve(const RigidSurface& surface, const Vec3& approach_direction,
                            const NewtonContactOptions& options);
 

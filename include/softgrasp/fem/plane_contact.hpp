@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,11 +51,18 @@ struct PlaneContactOptions {
   double normal_force = 1.0;          ///< F = Σλ_i (N), > 0 (prescribed total normal force)
   double friction_coefficient = 1.0;  ///< μ ≥ 0, used only for τ_max (no friction in the solve)
   int max_iterations = 50;            ///< primal–dual active set iterations, ≥ 1
-  /// Prescribed approach instead of prescribed force (LinearContactSolver's plane solve only):
+  /// Prescribed approach instead of prescribed force (LinearContactSolver's plane solve; the
+  /// curved and Newton solves have their own `approach`; refused by the friction-coupled solve):
   /// the plane advances by this δ (m) along m from `point`, and F = Σλ_i is the result
   /// (`normal_force` unused). Must exceed the finger's distance to the plane at zero approach
   /// (otherwise the plane does not touch it). Unset: the force is prescribed.
   std::optional<double> approach;
+  /// Active sets of up to this many nodes are solved directly (the condensed flexibility G_AA
+  /// from forward half solves, a dense LU); larger ones by projected conjugate gradients, one
+  /// full solve with the factorization per iteration (LinearContactSolver's plane solve). The
+  /// direct route's cost grows with the square of the contact nodes, CG's with its iterations
+  /// (docs/performance.md). 0: CG from the first iteration.
+  std::size_t direct_set_limit = 1500;
 };
 
 /// The contact patch measured from a converged solution (all in SI units, world frame unless
@@ -141,7 +149,7 @@ class LinearContactSolver {
 
   /// Frictionless contact with a curved (or plane) rigid body given by its signed distance φ
   /// (rigid_surface.hpp), moved by δ d along the approach direction d, under the prescribed
-  /// force F = Σλ_i (m_i·d). The force on node i is λ_i m_i, m_i = ∇φ at the node's deformed
+  /// force F = Σλ_i (m_i·d) (or, with `options.approach` set, at that δ, F the result). The force on node i is λ_i m_i, m_i = ∇φ at the node's deformed
   /// position (the normal at its closest surface point), with g_i = φ(X_i + u_i − δ d) ≥ 0,
   /// λ_i ≥ 0, g_i λ_i = 0. Sequential linearisation: the gap is linearised at the current state,
   /// g_i ≈ φ(y_i) + m_i·(u_i − u_i⁰) − (m_i·d)(δ − δ⁰), the linearised problem is solved exactly

@@ -6,6 +6,9 @@
 /// point and its tangent-plane linearisation never over-estimates the gap (the basis of the
 /// curved-contact solve in LinearContactSolver::solve(const RigidSurface&, ...)).
 
+#include <optional>
+#include <string>
+
 #include "softgrasp/core/types.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
 
@@ -61,10 +64,18 @@ struct SurfacePoint {
 SurfacePoint closest_surface_point(const RigidSurface& surface, const Vec3& x,
                                    const Vec3& fallback_normal = Vec3::UnitZ());
 
+/// The approach δ (m) at which the body, moved by δ d (d unit), first reaches the point x: the
+/// body holds x for δ in [δ_lo, δ_hi] (φ(x − δ d) ≤ 0, φ convex); returns δ_lo (negative when x
+/// is inside at δ = 0) when δ_hi > 0, else +∞: advancing along +d never reaches x (a plane with
+/// m·d ≤ 0, a ball or cylinder whose swept volume misses x or that moves away from it). Assumes
+/// a validated surface.
+double touch_approach(const RigidSurface& surface, const Vec3& d, const Vec3& x);
+
 /// Options of a contact solve against a RigidSurface.
 struct SurfaceContactOptions {
   /// F (N), > 0: the prescribed force along the approach direction, F = Σλ_i (m_i·d) (the
-  /// force that does work on δ); Σλ_i is reported as ContactPatch::normal_force.
+  /// force that does work on δ); Σλ_i is reported as ContactPatch::normal_force. Unused when
+  /// `approach` is set.
   double normal_force = 1.0;
   double friction_coefficient = 1.0;  ///< μ ≥ 0, for τ_max and e_z only
   /// d: the rigid body moves by δ d, toward the finger; any non-zero length (normalised).
@@ -74,6 +85,11 @@ struct SurfaceContactOptions {
   /// Convergence of the geometry, in (0, 1e-3]: contact normals settled to this (rad) and the
   /// true gap of contact nodes below this times |δ|.
   double geometry_tolerance = 1e-10;
+  /// Prescribed approach instead of prescribed force: the body is moved by this δ (m) along d
+  /// and F = Σλ_i (m_i·d) is the result (`normal_force` unused). Must be finite and exceed the
+  /// first touch, min_i touch_approach(X_i) over the free boundary nodes (otherwise the body
+  /// does not reach the finger). Unset: the force is prescribed.
+  std::optional<double> approach;
 };
 
 }  // namespace softgrasp::fem

@@ -49,3 +49,17 @@ if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY AND SOFTGRASP_SUI
 else()
   message(STATUS "softgrasp FEM: CHOLMOD not found, using Eigen's SimplicialLDLT")
 endif()
+
+# softgrasp_use_private_factorization(TARGET): lets a test or benchmark include the library's
+# private headers (src/, e.g. softgrasp/fem/sparse_cholesky.hpp) with the library's own CHOLMOD
+# settings, so that the factorization it compiles is the one the library uses.
+function(softgrasp_use_private_factorization target)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY
+     AND SOFTGRASP_SUITESPARSECONFIG_LIBRARY)
+    target_compile_definitions(${target} PRIVATE SOFTGRASP_HAVE_CHOLMOD=1)
+    target_include_directories(${target} SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(${target} PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
+                          ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
+  endif()
+endfunction()

@@ -76,6 +76,12 @@ template <typename Body, typename Options>
 ForceSweep sweep_with(LinearContactSolver& solver, const Body& body,
                       const std::vector<double>& forces, Options options) {
   check_forces(forces);
+  if (options.approach) {  // every point would be the same approach: refuse, do not ignore
+    throw InvalidInput(fmt::format(
+        "sweep_forces: options.approach is set ({} m); a force sweep prescribes the forces, so "
+        "leave the approach unset",
+        *options.approach));
+  }
   ForceSweep sweep;
   sweep.factorization_seconds = solver.factorization_seconds();
   for (double f : forces) {

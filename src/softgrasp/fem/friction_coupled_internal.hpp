@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "softgrasp/core/error.hpp"
@@ -22,9 +23,13 @@
 
 namespace softgrasp::fem::internal {
 
-// The λ-weighted mean Σλ_b x_b / Σλ_b of the solved set's positions (not yet on the surface).
-inline Vec3 pressure_mean(const std::vector<Vec3>& positions, const std::vector<int>& solved,
-                          const Eigen::VectorXd& lambda) {
+// The λ-weighted mean Σλ_b x_b / Σλ_b of the solved set's positions (not yet on the surface);
+// empty when Σλ_b is not > 0 (an empty solved set included) or the mean is not finite: then the
+// pressure has no centre. Both callers solve at a prescribed F = Σλ > 0 (a prescribed approach is
+// refused), so this is a guard, and update_center turns it into an unsettled fixed point.
+inline std::optional<Vec3> pressure_mean(const std::vector<Vec3>& positions,
+                                         const std::vector<int>& solved,
+                                         const Eigen::VectorXd& lambda) {
   Vec3 c = Vec3::Zero();
   double total = 0.0;
   for (std::size_t b = 0; b < solved.size(); ++b) {
@@ -32,7 +37,9 @@ inline Vec3 pressure_mean(const std::vector<Vec3>& positions, const std::vector<
     c += lam * positions[static_cast<std::size_t>(solved[b])];
     total += lam;
   }
+  if (!(total > 0.0)) return std::nullopt;
   c /= total;
+  if (!c.allFinite()) return std::nullopt;
   return c;
 }
 
@@ -114,12 +121,20 @@ class SlipIteration {
   // the prescribed COR on the displaced plane) and records center_residual. Returns the COR's
   // displacement (m). When some slip flipped in two updates in a row (record_slip_change), the
   // COR ↔ COP map jumps across a node: that node sticks and the COR is pinned to it for good.
+  // A solved set without a pressure centre (Σλ ≤ 0, pressure_mean) keeps the COR, sets
+  // center_residual to +∞ and returns +∞, so the iteration never settles on it (the callers end
+  // with kMaxIterations and that residual, not with a COR at a made-up centre).
   double update_center(const std::vector<Vec3>& positions, const std::vector<int>& solved,
                        const Eigen::VectorXd& lambda, double delta) {
     delta_ = delta;
     const Vec3 previous = cor_;
     if (rotation() && sliding_.center_at_pressure_center) {
-      const Vec3 cop = on_surface(pressure_mean(positions, solved, lambda), delta);
+      const std::optional<Vec3> mean = pressure_mean(positions, solved, lambda);
+      if (!mean) {
+        center_residual_ = std::numeric_limits<double>::infinity();
+        return std::numeric_limits<double>::infinity();
+      }
+      const Vec3 cop = on_surface(*mean, delta);
       if (pinned_ < 0 && flips_ >= 2) {
         const Vec3 middle = 0.5 * (cop + cor_);
         double best = std::numeric_limits<double>::infinity();

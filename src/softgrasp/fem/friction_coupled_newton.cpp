@@ -48,6 +48,16 @@ void check_no_external_load(const NewtonContactOptions& options) {
   }
 }
 
+// The fixed point iterates at the prescribed force: a prescribed approach is refused, not ignored.
+void check_no_approach(const NewtonContactOptions& options) {
+  if (options.approach) {
+    throw InvalidInput(fmt::format(
+        "NewtonContactOptions.approach: the friction-coupled solve takes a prescribed force, got "
+        "approach {} m; unset it and give normal_force",
+        *options.approach));
+  }
+}
+
 // The fixed point of both overloads. `solve(o)` solves against the rigid body with options o
 // (the frictionless start when o.external_load is empty); `make_iteration(base, patch_size)`
 // builds the slip iteration of that body from the frictionless solve `base`.
@@ -175,6 +185,7 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
                                              const SlidingFriction& sliding) {
   validate(sliding);
   check_no_external_load(options);
+  check_no_approach(options);
   const Vec3 m = plane.normal.normalized();
   return coupled_fixed_point(
       solver, options, sliding,
@@ -191,6 +202,7 @@ FrictionCoupledResult solve_friction_coupled(NewtonContactSolver& solver, const 
                                              const SlidingFriction& sliding) {
   validate(sliding);
   check_no_external_load(options);
+  check_no_approach(options);
   validate(body, "RigidSurface");
   if (!approach_direction.allFinite() || !(approach_direction.norm() > 0.0)) {
     throw InvalidInput(fmt::format(

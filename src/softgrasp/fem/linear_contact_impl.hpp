@@ -12,6 +12,7 @@
 #include "softgrasp/fem/material_field.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
 #include "half_solved_loads.hpp"
+#include "projected_cg.hpp"
 #include "sparse_cholesky.hpp"
 
 namespace softgrasp::fem {
@@ -146,6 +147,45 @@ struct LinearContactSolver::Impl {
       }
     }
     return out;
+  }
+
+  // The plane solve's condensed system for projected CG (projected_cg.hpp): b = d (initial
+  // distances per candidate), the Jacobi proxy 1/G_ii ≈ mᵀK_ii m, and the product
+  // p ↦ m·u_c at every candidate c for u = K⁻¹ Σ_a p_a m e_a (one full solve, counted in *solves).
+  internal::ProjectedCgProblem plane_cg_problem(const Vec3& m, const Eigen::VectorXd& d,
+                                                int* solves) const {
+    internal::ProjectedCgProblem pb;
+    pb.b = d;
+    const auto nc = static_cast<Eigen::Index>(candidates.size());
+    pb.preconditioner.resize(nc);
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const Eigen::Index i = candidates[static_cast<std::size_t>(c)];
+      const Eigen::Matrix3d Kii = Eigen::Matrix3d(K.block(3 * i, 3 * i, 3, 3));
+      pb.preconditioner(c) = m.dot(Kii * m);
+    }
+    pb.product = [this, m, solves](const std::vector<int>& set, const Eigen::VectorXd& p) {
+      Eigen::VectorXd f = Eigen::VectorXd::Zero(num_free);
+      for (std::size_t a = 0; a < set.size(); ++a) {
+        const int node = candidates[static_cast<std::size_t>(set[a])];
+        for (int k = 0; k < 3; ++k) {
+          const int fi = free_index[static_cast<std::size_t>(3 * node + k)];
+          if (fi >= 0) f(fi) += p(static_cast<Eigen::Index>(a)) * m(k);
+        }
+      }
+      const Eigen::VectorXd u = cholesky.solve(f);
+      ++*solves;
+      Eigen::VectorXd out(static_cast<Eigen::Index>(candidates.size()));
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        double v = 0.0;
+        for (int k = 0; k < 3; ++k) {
+          const int fi = free_index[static_cast<std::size_t>(3 * candidates[c] + k)];
+          if (fi >= 0) v += m(k) * u(fi);
+        }
+        out(static_cast<Eigen::Index>(c)) = v;
+      }
+      return out;
+    };
+    return pb;
   }
 
   // Half-solves the normal loads of the `nodes` not met yet (batched).

@@ -37,8 +37,12 @@ void check_newton_options(const NewtonContactOptions& o, Eigen::Index num_nodes)
           fmt::format("NewtonContactOptions.{}: must be {}, got {}", field, range, value));
     }
   };
-  check(std::isfinite(o.normal_force) && o.normal_force > 0.0, "normal_force", o.normal_force,
-        "> 0 (N)");
+  if (o.approach) {
+    check(std::isfinite(*o.approach), "approach", *o.approach, "finite (m)");
+  } else {
+    check(std::isfinite(o.normal_force) && o.normal_force > 0.0, "normal_force", o.normal_force,
+          "> 0 (N)");
+  }
   check(std::isfinite(o.friction_coefficient) && o.friction_coefficient >= 0.0,
         "friction_coefficient", o.friction_coefficient, ">= 0");
   check(std::isfinite(o.smoothing) && o.smoothing > 0.0 && o.smoothing <= 0.1, "smoothing",
@@ -176,6 +180,11 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   }
   double d_min = std::numeric_limits<double>::infinity();
   for (int c : s.candidates) d_min = std::min(d_min, d_node(c));
+  // prescribed approach: δ (from `point` along m) past the first touch d_min; the load steps
+  // advance the plane from d_min (or a warm start's δ) to it
+  const bool prescribed = o.approach.has_value();
+  if (prescribed) internal::check_approach_reaches(*o.approach, d_min, "plane");
+  double delta_start = d_min;
 
   PlaneContactResult result;
   result.element = element;
@@ -211,6 +220,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
     const PlaneContactResult& w = *o.warm_start;
     for (Eigen::Index i = 0; i < n; ++i) u.segment<3>(3 * i) = w.displacement.row(i).transpose();
     delta = w.approach;
+    delta_start = w.approach;
     for (int c : s.candidates) {
       tied[static_cast<std::size_t>(c)] = w.in_contact[static_cast<std::size_t>(c)];
       lambda(c) = w.traction(c);
@@ -224,11 +234,15 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   }
   // (a neo-Hookean ANP solve starts from the linear ANP solve: the linear tets' volume changes
   // would give nodal pressures λ ln J̄ far above μ at ν → 0.5 and an indefinite tangent)
+  // the first load step: F_total / load_steps, or the approach of the first step
+  const double first_approach =
+      prescribed ? internal::stepped_approach(d_min, *o.approach, 1, o.load_steps) : 0.0;
   if (warm && !warm_started) {
     PlaneContactResult guess;
     if (anp && o.material_model == MaterialModel::kNeoHookean) {
       NewtonContactOptions lo = o;
       lo.normal_force = F_total / o.load_steps;
+      if (prescribed) lo.approach = first_approach;
       lo.material_model = MaterialModel::kLinear;
       lo.method = ContactMethod::kActiveSet;
       lo.load_steps = 1;
@@ -243,6 +257,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
       }
       PlaneContactOptions lo;
       lo.normal_force = F_total / o.load_steps;
+      if (prescribed) lo.approach = first_approach;
       guess = guess_solver->solve(plane, lo);
       result.linear_solves += 1;
     }
@@ -258,15 +273,26 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   }
 
   for (int step = 1; step <= o.load_steps && status == SolveStatus::kConverged; ++step) {
-    const double F = F_start + (F_total - F_start) * step / o.load_steps;
+    // prescribed approach: F = 0 drops the −Fδ work term (δ is not an unknown), δ is stepped
+    const double F = prescribed ? 0.0 : F_start + (F_total - F_start) * step / o.load_steps;
+    if (prescribed)
+      delta = internal::stepped_approach(delta_start, *o.approach, step, o.load_steps);
     if (smooth) {
       // eq. (7) at every candidate (newton_contact_impl.hpp), the plane's gap with m·d = 1
-      if (step == 1 && !warm)
-        ell = internal::smoothed_cold_start(s.candidates, d_node, d_min, k_node, F, o.smoothing,
-                                            &lambda);
+      if (step == 1 && !warm) {
+        if (prescribed) {
+          ell = std::abs(delta);
+          internal::smoothed_cold_lambda(s.candidates, d_node, d_min, k_node, ell, o.smoothing,
+                                         &lambda);
+        } else {
+          ell = internal::smoothed_cold_start(s.candidates, d_node, d_min, k_node, F, o.smoothing,
+                                              &lambda);
+        }
+      }
       const internal::SmoothedProblem problem{
-          mesh, s.field,     o.material_model, element,          s.candidates,   k_node, f_ext,
-          m,    o.smoothing, o.tolerance,      o.max_iterations, s.length_scale, false};
+          mesh,  s.field,   o.material_model, element,     s.candidates,     k_node,
+          f_ext, m,         o.smoothing,      o.tolerance, o.max_iterations, s.length_scale,
+          false, prescribed};
       auto gap_of = [&](const Eigen::VectorXd& uu, double dd, int c) {
         internal::SmoothedGap g;
         g.g = m.dot(mesh.nodes().row(c).transpose() + uu.segment<3>(3 * c) - plane.point) - dd;
@@ -304,12 +330,17 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
       // reactions on the tied nodes, residual of the reduced energy E(u) − Fδ
       rhs = -(red.T.transpose() * (body.force - f_ext));
       rhs(red.delta_index) += F;
+      double carried = 0.0;  // Σλ_i
       for (int c : s.candidates) {
         lambda(c) = tied[static_cast<std::size_t>(c)]
                         ? m.dot(body.force.segment<3>(3 * c) - f_ext.segment<3>(3 * c))
                         : 0.0;
+        carried += lambda(c);
       }
-      force_residual = rhs.lpNorm<Eigen::Infinity>() / F;
+      // prescribed approach: E(u) on the tied set at the given δ, relative to the force carried
+      if (prescribed) internal::pin_unknown(red.delta_index, &H, &rhs);
+      force_residual =
+          rhs.lpNorm<Eigen::Infinity>() / (prescribed ? internal::force_scale(carried) : F);
       if (force_residual < std::max(o.tolerance, 1e-4)) {
         // equilibrium on this set: update it (primal–dual active set)
         const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
@@ -334,7 +365,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
         break;
       }
       ++result.linear_solves;
-      const Eigen::VectorXd dy = cholesky.solve(rhs);
+      Eigen::VectorXd dy = cholesky.solve(rhs);
+      if (prescribed) dy(red.delta_index) = 0.0;  // exactly: δ is given
       const Eigen::VectorXd du = red.T * dy;
       const double pi0 = body.energy - F * delta - f_ext.dot(u);
       const double slope = -rhs.dot(dy);
@@ -355,7 +387,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
         // ANP solves reach it at residuals ~1e-9); there a decrease of the residual decides
         if (std::abs(pi - pi0) <= energy_noise) {
           Eigen::VectorXd trial_rhs = -(red.T.transpose() * (trial.force - f_ext));
-          trial_rhs(red.delta_index) += F;
+          trial_rhs(red.delta_index) = prescribed ? 0.0 : trial_rhs(red.delta_index) + F;
           if (trial_rhs.lpNorm<Eigen::Infinity>() < rhs.lpNorm<Eigen::Infinity>()) {
             accepted = true;
             break;
@@ -385,9 +417,11 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
         m.dot(mesh.nodes().row(i).transpose() + u.segment<3>(3 * i) - plane.point) - delta;
   }
   internal::set_contact_flags(s.candidates, lambda, k_node, tied, smooth, &result);
+  // prescribed approach: the force is the result, F = Σλ_i
+  const double F_result = prescribed ? result.traction.sum() : F_total;
   if (status == SolveStatus::kConverged) {
     internal::measure_patch(mesh, s.patch_stiffness(anp), m, plane.point, o.friction_coefficient,
-                            F_total, &result);
+                            F_result, &result);
   }
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

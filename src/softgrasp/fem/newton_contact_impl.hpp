@@ -127,6 +127,35 @@ namespace internal {
 // field and value); num_nodes sizes external_load and warm_start.
 void check_newton_options(const NewtonContactOptions& o, Eigen::Index num_nodes);
 
+// A prescribed approach must reach the finger: δ > first_touch (m), else InvalidInput naming
+// the value and the minimum. `body` names the rigid body ("plane", "sphere", ...).
+inline void check_approach_reaches(double approach, double first_touch, const char* body) {
+  if (!(approach > first_touch)) {
+    throw InvalidInput(fmt::format(
+        "NewtonContactOptions.approach: {} m does not reach the finger: the {} must advance more "
+        "than {} m along the approach direction (its first touch)",
+        approach, body, first_touch));
+  }
+}
+
+// The approach of load step `step` of `steps` with a prescribed approach: equal increments from
+// `start` (the first touch, or a warm start's δ) to `target`; the last step is exactly `target`.
+inline double stepped_approach(double start, double target, int step, int steps) {
+  return step == steps ? target : start + (target - start) * step / steps;
+}
+
+// Removes unknown D from a symmetric Newton system (a prescribed approach fixes δ): its row and
+// column of H become the identity's and rhs(D) = 0, so the step leaves D unchanged.
+inline void pin_unknown(Eigen::Index D, Eigen::SparseMatrix<double>* H, Eigen::VectorXd* rhs) {
+  H->prune([D](Eigen::Index row, Eigen::Index col, double) { return row != D && col != D; });
+  H->coeffRef(D, D) = 1.0;
+  (*rhs)(D) = 0.0;
+}
+
+// The force scale of a prescribed-approach residual: the force F the iterate carries, or 1 N
+// while it carries none (a failed solve's residual is then still a number, not 0/0).
+inline double force_scale(double carried) { return carried > 0.0 ? carried : 1.0; }
+
 // What one primal–dual active-set update of the Newton solves did to the tied set.
 enum class TiedSetUpdate {
   kUnchanged,  // no node leaves or enters: the set is optimal (the caller checks the residual)
@@ -209,11 +238,24 @@ struct SmoothedProblem {
   int max_iterations;
   double length_scale;  // the mesh's bounding-box diagonal
   bool curved;          // add the curvature term −λ_i ∇²φ_i near equilibrium
+  // δ prescribed (held at the caller's value): no force row, F = Σλ_i (m_i·d) the result
+  bool prescribed_approach;
 };
 
 // The cold start of a smoothed solve from rest: ℓ = F / k of the candidate with the smallest
 // rest gap (the approach of a point load on it) and λ_i = k_i ε / max(g_i − g_min, √ε), g_i the
 // rest gaps (indexed by node), g_min their minimum over the candidates. Returns ℓ.
+// With a prescribed approach ℓ = |δ| is given: smoothed_cold_lambda sets the same λ_i for it.
+inline void smoothed_cold_lambda(const std::vector<int>& candidates,
+                                 const Eigen::VectorXd& rest_gap, double g_min,
+                                 const Eigen::VectorXd& k_node, double ell, double smoothing,
+                                 Eigen::VectorXd* lambda) {
+  for (int c : candidates) {
+    const double eps = std::pow(smoothing * ell, 2);
+    (*lambda)(c) = k_node(c) * eps / std::max(rest_gap(c) - g_min, std::sqrt(eps));
+  }
+}
+
 inline double smoothed_cold_start(const std::vector<int>& candidates,
                                   const Eigen::VectorXd& rest_gap, double g_min,
                                   const Eigen::VectorXd& k_node, double F, double smoothing,
@@ -223,10 +265,7 @@ inline double smoothed_cold_start(const std::vector<int>& candidates,
     if (rest_gap(c) < rest_gap(closest)) closest = c;
   }
   const double ell = F / k_node(closest);
-  for (int c : candidates) {
-    const double eps = std::pow(smoothing * ell, 2);
-    (*lambda)(c) = k_node(c) * eps / std::max(rest_gap(c) - g_min, std::sqrt(eps));
-  }
+  smoothed_cold_lambda(candidates, rest_gap, g_min, k_node, ell, smoothing, lambda);
   return ell;
 }
 
@@ -242,7 +281,8 @@ inline double smoothed_cold_start(const std::vector<int>& candidates,
 // when the force residual < tolerance·F and every |w| < tolerance·ℓ with ℓ frozen. `gap_of(u, δ,
 // node)` gives the SmoothedGap. Updates u, δ, λ, ℓ, the counters of `result` and the force
 // residual (relative to F); returns kConverged, kMaxIterations, kInvertedElement or
-// kFactorizationFailed.
+// kFactorizationFailed. With p.prescribed_approach, δ stays at *delta_io, the force row is dropped
+// (F unused) and the force residual is relative to the force carried, Σλ_i (m_i·d).
 template <class GapOf>
 SolveStatus smoothed_load_step(const SmoothedProblem& p, GapOf gap_of, double F,
                                Eigen::VectorXd* u_io, double* delta_io, Eigen::VectorXd* lambda_io,
@@ -304,7 +344,8 @@ SolveStatus smoothed_load_step(const SmoothedProblem& p, GapOf gap_of, double F,
     }
     const Eigen::VectorXd r_y = T.transpose() * r_u;
     rhs.head(D) = -r_y.head(D);
-    rhs(D) = F - sum_lambda;
+    const bool pinned = p.prescribed_approach;  // δ fixed: no δ row or column
+    rhs(D) = pinned ? 0.0 : F - sum_lambda;
     // eq. (7) at every candidate, linearised: springs c_i = k_i w_g / w_l along m_i
     std::vector<Smooth> ws(nc);
     for (std::size_t ci = 0; ci < nc; ++ci) {
@@ -319,16 +360,20 @@ SolveStatus smoothed_load_step(const SmoothedProblem& p, GapOf gap_of, double F,
       for (int a = 0; a < 3; ++a) {
         rhs(f0 + a) -= q * m(a);
         for (int b = 0; b < 3; ++b) springs.emplace_back(f0 + a, f0 + b, cc * m(a) * m(b));
+        if (pinned) continue;
         springs.emplace_back(f0 + a, D, -cc * md * m(a));
         springs.emplace_back(D, f0 + a, -cc * md * m(a));
       }
+      if (pinned) continue;
       springs.emplace_back(D, D, cc * md * md);
       rhs(D) += q * md;
     }
+    if (pinned) springs.emplace_back(D, D, 1.0);
     Eigen::SparseMatrix<double> S(ny, ny);
     S.setFromTriplets(springs.begin(), springs.end());
     H += S;
-    force_residual = std::max(free_force_residual(r_u), std::abs(F - sum_lambda)) / F;
+    force_residual = pinned ? free_force_residual(r_u) / force_scale(sum_lambda)
+                            : std::max(free_force_residual(r_u), std::abs(F - sum_lambda)) / F;
     const bool small = force_residual < p.tolerance && w_max < p.tolerance * ell;
     if (small && ell_frozen) return SolveStatus::kConverged;
     if (force_residual < 1e-3 && std::abs(ell - ell_before) <= 1e-3 * ell) ell_frozen = true;
@@ -343,10 +388,11 @@ SolveStatus smoothed_load_step(const SmoothedProblem& p, GapOf gap_of, double F,
         const Eigen::Index f0 = first[static_cast<std::size_t>(c)];
         for (int a = 0; a < 3; ++a) {
           for (int b = 0; b < 3; ++b) curvature.emplace_back(f0 + a, f0 + b, C(a, b));
+          if (pinned) continue;
           curvature.emplace_back(f0 + a, D, -Cd(a));
           curvature.emplace_back(D, f0 + a, -Cd(a));
         }
-        curvature.emplace_back(D, D, p.d.dot(Cd));
+        if (!pinned) curvature.emplace_back(D, D, p.d.dot(Cd));
       }
     }
     // Newton step (full; shortened only to keep every tet valid)
@@ -364,7 +410,8 @@ SolveStatus smoothed_load_step(const SmoothedProblem& p, GapOf gap_of, double F,
         return SolveStatus::kFactorizationFailed;
       ++result->linear_solves;
     }
-    const Eigen::VectorXd dy = cholesky->solve(rhs);
+    Eigen::VectorXd dy = cholesky->solve(rhs);
+    if (pinned) dy(D) = 0.0;  // exactly: δ is given
     const Eigen::VectorXd du = T * dy;
     Eigen::VectorXd dlam = Eigen::VectorXd::Zero(n);
     for (std::size_t ci = 0; ci < nc; ++ci) {

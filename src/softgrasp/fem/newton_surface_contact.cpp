@@ -84,8 +84,10 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
     if (c == 1.0) {
       result = solve(plane, o);
     } else {
+      // (a prescribed δ along d is δ (m·d) along m; the force along d, Σλ (m·d), the result)
       NewtonContactOptions po = o;
       po.normal_force = o.normal_force / c;
+      if (o.approach) po.approach = *o.approach * c;
       PlaneContactResult start;
       if (o.warm_start != nullptr) {
         start = *o.warm_start;
@@ -95,10 +97,10 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
       result = solve(plane, po);
       result.approach /= c;
       ContactPatch& p = result.patch;
-      p.torsional_friction = p.max_torque / o.normal_force;
-      p.e_z = o.friction_coefficient > 0.0
-                  ? p.max_torque / (o.friction_coefficient * o.normal_force)
-                  : 0.0;
+      const double F = o.approach ? p.normal_force * c : o.normal_force;
+      p.torsional_friction = F > 0.0 ? p.max_torque / F : 0.0;
+      p.e_z = o.friction_coefficient > 0.0 && F > 0.0 ? p.max_torque / (o.friction_coefficient * F)
+                                                      : 0.0;
     }
     result.contact_normal = PointMatrix(s.mesh.num_nodes(), 3);
     result.contact_normal.rowwise() = m.transpose();
@@ -121,6 +123,17 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
   auto closest = [&](const Eigen::VectorXd& uu, double dd, Eigen::Index i) {
     return closest_surface_point(surface, rest(i) + uu.segment<3>(3 * i) - dd * d, d);
   };
+  // prescribed approach: δ past the first touch; the load steps advance the body from there (or
+  // from a warm start's δ) to it
+  const bool prescribed = o.approach.has_value();
+  double first_touch = std::numeric_limits<double>::infinity();
+  for (int c : s.candidates)
+    first_touch = std::min(first_touch, touch_approach(surface, d, rest(c)));
+  if (prescribed)
+    internal::check_approach_reaches(*o.approach, first_touch, to_string(surface.shape));
+  double delta_start = first_touch;
+  const double first_approach =
+      prescribed ? internal::stepped_approach(first_touch, *o.approach, 1, o.load_steps) : 0.0;
 
   PlaneContactResult result;
   result.element = element;
@@ -153,6 +166,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
     if (anp && o.material_model == MaterialModel::kNeoHookean) {
       NewtonContactOptions lo = o;
       lo.normal_force = F_total / o.load_steps;
+      if (prescribed) lo.approach = first_approach;
       lo.material_model = MaterialModel::kLinear;
       lo.method = ContactMethod::kActiveSet;
       lo.load_steps = 1;
@@ -167,6 +181,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
       }
       SurfaceContactOptions lo;
       lo.normal_force = F_total / o.load_steps;
+      if (prescribed) lo.approach = first_approach;
       lo.approach_direction = d;
       guess = guess_solver->solve(surface, lo);
       result.linear_solves += 1;
@@ -177,6 +192,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
     for (Eigen::Index i = 0; i < n; ++i)
       u.segment<3>(3 * i) = start->displacement.row(i).transpose();
     delta = start->approach;
+    if (warm_started) delta_start = delta;
     std::fill(tied.begin(), tied.end(), 0);
     for (int c : s.candidates) {
       const std::size_t uc = static_cast<std::size_t>(c);
@@ -221,7 +237,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
   }
   const internal::SmoothedProblem problem{
       mesh, s.field,     o.material_model, element,          s.candidates,   k_node, f_ext,
-      d,    o.smoothing, o.tolerance,      o.max_iterations, s.length_scale, true};
+      d,    o.smoothing, o.tolerance,      o.max_iterations, s.length_scale, true,   prescribed};
   auto gap_of = [&](const Eigen::VectorXd& uu, double dd, int c) {
     const SurfacePoint sp = closest(uu, dd, c);
     internal::SmoothedGap g;
@@ -233,11 +249,21 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
   };
 
   for (int step = 1; step <= o.load_steps && status == SolveStatus::kConverged; ++step) {
-    const double F = F_start + (F_total - F_start) * step / o.load_steps;
+    // prescribed approach: F = 0 drops the −Fδ work term (δ is not an unknown), δ is stepped
+    const double F = prescribed ? 0.0 : F_start + (F_total - F_start) * step / o.load_steps;
+    if (prescribed)
+      delta = internal::stepped_approach(delta_start, *o.approach, step, o.load_steps);
     if (smooth) {
-      if (step == 1 && !warm)
-        ell = internal::smoothed_cold_start(s.candidates, rest_gap, g_min, k_node, F, o.smoothing,
-                                            &lambda);
+      if (step == 1 && !warm) {
+        if (prescribed) {
+          ell = std::abs(delta);
+          internal::smoothed_cold_lambda(s.candidates, rest_gap, g_min, k_node, ell, o.smoothing,
+                                         &lambda);
+        } else {
+          ell = internal::smoothed_cold_start(s.candidates, rest_gap, g_min, k_node, F, o.smoothing,
+                                              &lambda);
+        }
+      }
       const int before = result.iterations;
       status = internal::smoothed_load_step(problem, gap_of, F, &u, &delta, &lambda, &ell,
                                             &cholesky, &result, &force_residual);
@@ -295,11 +321,16 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
       const Eigen::VectorXd r = body.force - f_ext;
       Eigen::VectorXd rhs = -(T.transpose() * r);
       rhs(D) += F;
+      double carried = 0.0;  // Σλ_i (m_i·d)
       for (int c : s.candidates) {
         const std::size_t uc = static_cast<std::size_t>(c);
         lambda(c) = tied[uc] ? frame[uc].m.dot(r.segment<3>(3 * c)) : 0.0;
+        if (tied[uc]) carried += lambda(c) * frame[uc].c;
       }
-      force_residual = rhs.lpNorm<Eigen::Infinity>() / F;
+      // prescribed approach: no δ row; the residual relative to the force carried
+      if (prescribed) rhs(D) = 0.0;
+      force_residual =
+          rhs.lpNorm<Eigen::Infinity>() / (prescribed ? internal::force_scale(carried) : F);
       if (force_residual < std::max(o.tolerance, 1e-4)) {
         // equilibrium on this set: update it (primal–dual active set), as the plane solve
         const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
@@ -336,12 +367,14 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
         J.col(2) = f.c * f.m - d;
         const Eigen::Matrix3d C = -lambda(c) * (J.transpose() * Hphi * J);
         const std::array<Eigen::Index, 3> idx = {f.first, f.first + 1, D};
-        for (int a = 0; a < 3; ++a) {
-          for (int b = 0; b < 3; ++b)
+        const int used = prescribed ? 2 : 3;  // δ fixed: the tangential block only
+        for (int a = 0; a < used; ++a) {
+          for (int b = 0; b < used; ++b)
             curvature.emplace_back(idx[static_cast<std::size_t>(a)],
                                    idx[static_cast<std::size_t>(b)], C(a, b));
         }
       }
+      if (prescribed) internal::pin_unknown(D, &H, &rhs);
       bool factorized = false;
       if (with_curvature) {
         Eigen::SparseMatrix<double> Hc(ny, ny);
@@ -357,7 +390,8 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
           break;
         }
       }
-      const Eigen::VectorXd dy = cholesky.solve(rhs);
+      Eigen::VectorXd dy = cholesky.solve(rhs);
+      if (prescribed) dy(D) = 0.0;  // exactly: δ is given
       const Eigen::VectorXd du = T * dy;
       const double pi0 = body.energy - F * delta - f_ext.dot(u);
       const double slope = -rhs.dot(dy);
@@ -380,7 +414,7 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
         // energy changes below the round-off of the energy sum: a lower residual decides
         if (std::abs(pi - pi0) <= energy_noise) {
           Eigen::VectorXd trial_rhs = -(T.transpose() * (trial.force - f_ext));
-          trial_rhs(D) += F;
+          trial_rhs(D) = prescribed ? 0.0 : trial_rhs(D) + F;
           if (trial_rhs.lpNorm<Eigen::Infinity>() < rhs.lpNorm<Eigen::Infinity>()) {
             accepted = true;
             break;
@@ -412,11 +446,18 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
     result.contact_normal.row(i) = sp.normal.transpose();
   }
   internal::set_contact_flags(s.candidates, lambda, k_node, tied, smooth, &result);
+  // prescribed approach: the force along d is the result, F = Σλ_i (m_i·d)
+  double F_result = F_total;
+  if (prescribed) {
+    F_result = 0.0;
+    for (int c : s.candidates)
+      F_result += result.traction(c) * result.contact_normal.row(c).dot(d.transpose());
+  }
   if (status == SolveStatus::kConverged) {
     const internal::PatchGeometry geometry =
         internal::displaced_surface_geometry(surface, d, delta, result);
     internal::measure_patch(mesh, s.patch_stiffness(anp), geometry, o.friction_coefficient,
-                            F_total, &result);
+                            F_result, &result);
   }
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

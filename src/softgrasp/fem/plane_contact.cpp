@@ -12,6 +12,7 @@
 
 #include "contact_patch_internal.hpp"
 #include "linear_contact_impl.hpp"
+#include "projected_cg.hpp"
 #include "softgrasp/core/error.hpp"
 #include "stiffness_pattern.hpp"
 
@@ -335,9 +336,64 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
   double delta = 0.0;
   std::set<std::vector<int>> seen;
   bool cautious = false;
+  // sets larger than options.direct_set_limit: projected CG, one full solve per product
+  // (projected_cg.hpp), to a loose tolerance (1e-4 δ) until the set settles, then a tight one
+  // (1e-8 δ, or its round-off floor up to 1e-6 δ); λ over all candidates is the warm start
+  bool iterative = false, tight = false;
+  Eigen::VectorXd lambda_all;
+  internal::ProjectedCgProblem cg;
   for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
     std::vector<int> nodes;
     for (int c : active) nodes.push_back(s.candidates[static_cast<std::size_t>(c)]);
+    if (!iterative && active.size() > options.direct_set_limit) {
+      iterative = true;
+      lambda_all = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nc));
+      for (std::size_t b = 0; b < solved_set.size(); ++b) {
+        lambda_all(solved_set[b]) = lambda_active(static_cast<Eigen::Index>(b));
+      }
+      cg = s.plane_cg_problem(m, d, &result.linear_solves);
+      if (prescribed_approach) {
+        cg.approach = *options.approach;
+      } else {
+        cg.force = F;
+      }
+    }
+    if (iterative) {
+      cg.set = active;
+      Eigen::VectorXd x0(static_cast<Eigen::Index>(active.size()));
+      for (std::size_t b = 0; b < active.size(); ++b) {
+        x0(static_cast<Eigen::Index>(b)) = lambda_all(active[b]);
+      }
+      const double scale = std::max(std::abs(delta), 1e-9 * s.length_scale);
+      cg.tolerance = (tight ? 1e-8 : 1e-4) * scale;
+      cg.stall_tolerance = (tight ? 1e-6 : 1e-4) * scale;
+      const internal::ProjectedCgResult cr = internal::projected_cg(cg, std::move(x0));
+      lambda_active = cr.x;
+      solved_set = active;
+      delta = cr.delta;
+      // CG ran out of products or stalled above its floor: kMaxIterations with the residual
+      if (!cr.converged) break;
+      lambda_all.setZero();
+      for (std::size_t b = 0; b < active.size(); ++b) {
+        lambda_all(active[b]) = lambda_active(static_cast<Eigen::Index>(b));
+      }
+      g = d.array() - delta;
+      g += cr.Gx;
+      const double gap_tol = 10.0 * std::max(cg.tolerance, cr.gap_residual);
+      std::vector<int> next = next_active_set(active, lambda_active, g, gap_tol, cautious);
+      if (next == active) {
+        if (tight) {
+          result.status = SolveStatus::kConverged;
+          break;
+        }
+        tight = true;
+        continue;
+      }
+      if (next.empty()) next.push_back(active.front());
+      if (!seen.insert(active).second) cautious = true;
+      active.swap(next);
+      continue;
+    }
     s.ensure_columns(nodes, m, &result.linear_solves);
     const Eigen::Index na = static_cast<Eigen::Index>(active.size());
     const Eigen::Index nx = prescribed_approach ? na : na + 1;  // + δ when the force is given

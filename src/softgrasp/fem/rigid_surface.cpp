@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "softgrasp/core/error.hpp"
 
@@ -91,6 +92,34 @@ SurfacePoint closest_surface_point(const RigidSurface& s, const Vec3& x,
     }
   }
   return p;
+}
+
+double touch_approach(const RigidSurface& s, const Vec3& d, const Vec3& x) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  if (s.shape == RigidSurfaceShape::kPlane) {
+    // φ(x − δ d) = φ(x) − δ (m·d)
+    const Vec3 m = s.direction.normalized();
+    const double c = m.dot(d);
+    return c > 0.0 ? m.dot(x - s.point) / c : kNever;
+  }
+  // |r − δ e| = R with r, e the parts of x − centre and d across the axis (all of them for a
+  // ball): δ² |e|² − 2 δ r·e + |r|² − R² = 0, the smaller root
+  Vec3 r = x - s.point;
+  Vec3 e = d;
+  if (s.shape == RigidSurfaceShape::kCylinder) {
+    const Vec3 a = s.direction.normalized();
+    r -= a.dot(r) * a;
+    e -= a.dot(e) * a;
+  }
+  const double ee = e.squaredNorm();
+  if (!(ee > 0.0)) return kNever;
+  const double b = r.dot(e);
+  const double disc = b * b - ee * (r.squaredNorm() - s.radius * s.radius);
+  if (disc < 0.0) return kNever;
+  // inside for δ in [lo, hi]; hi ≤ 0: x lies behind the body, which moves away from it
+  const double root = std::sqrt(disc);
+  if (!(b + root > 0.0)) return kNever;
+  return (b - root) / ee;
 }
 
 }  // namespace softgrasp::fem

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "contact_patch_internal.hpp"
@@ -20,7 +21,11 @@ namespace softgrasp::fem {
 namespace {
 
 void check_surface_options(const SurfaceContactOptions& o) {
-  if (!std::isfinite(o.normal_force) || !(o.normal_force > 0.0)) {
+  if (o.approach && !std::isfinite(*o.approach)) {
+    throw InvalidInput(
+        fmt::format("SurfaceContactOptions.approach: must be finite (m), got {}", *o.approach));
+  }
+  if (!o.approach && (!std::isfinite(o.normal_force) || !(o.normal_force > 0.0))) {
     throw InvalidInput(fmt::format(
         "SurfaceContactOptions.normal_force: must be > 0 (N), got {}; the finger must press on "
         "the rigid body",
@@ -62,7 +67,8 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
   validate(surface, "RigidSurface");
   check_surface_options(options);
   const Vec3 d = options.approach_direction.normalized();
-  const double F = options.normal_force;
+  const bool prescribed_approach = options.approach.has_value();
+  double F = prescribed_approach ? 0.0 : options.normal_force;  // Σλ_i (m_i·d) once solved
   const double tol = options.geometry_tolerance;
   PlaneContactResult result;
   const Eigen::Index n = s.mesh.num_nodes();
@@ -79,10 +85,23 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
   const Eigen::Index nci = static_cast<Eigen::Index>(nc);
   auto node_of = [&](int c) { return s.candidates[static_cast<std::size_t>(c)]; };
   auto rest = [&](int c) -> Vec3 { return s.mesh.nodes().row(node_of(c)).transpose(); };
+  if (prescribed_approach) {
+    // the body must reach a candidate: δ beyond the first touch min_c touch_approach(X_c)
+    double first_touch = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < nc; ++c) {
+      first_touch = std::min(first_touch, touch_approach(surface, d, rest(static_cast<int>(c))));
+    }
+    if (!(*options.approach > first_touch)) {
+      throw InvalidInput(fmt::format(
+          "SurfaceContactOptions.approach: {} m does not reach the finger: the {} must advance "
+          "more than {} m along the approach direction (its first touch)",
+          *options.approach, to_string(surface.shape), first_touch));
+    }
+  }
 
   // the state: candidate displacements u (3·nc, from the condensed solve) and the approach δ
   Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * nci);
-  double delta = 0.0;
+  double delta = prescribed_approach ? *options.approach : 0.0;
   // the linearisation at the state: g_i ≈ ḡ_i + m_i·u_i − c_i δ, c_i = m_i·d
   PointMatrix normal(nci, 3);
   Eigen::VectorXd g_bar(nci), c_dot(nci), g_true(nci);
@@ -137,7 +156,8 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
     used_normal = normal;
     ++result.linearizations;
     // primal–dual active set on the linearised problem: on A solve
-    // G_AA λ_A − c_A δ = −ḡ_A, c_Aᵀλ_A = F (G_ij = m_iᵀ K⁻¹_ij m_j); then
+    // G_AA λ_A − c_A δ = −ḡ_A, c_Aᵀλ_A = F (G_ij = m_iᵀ K⁻¹_ij m_j; prescribed approach:
+    // G_AA λ_A = c_A δ − ḡ_A, without the force row); then
     // A ← {i ∈ A : λ_i > 0} ∪ {i ∉ A : g_i < 0}
     std::set<std::vector<int>> seen;
     bool cautious = false;
@@ -148,8 +168,9 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
       for (int c : active) nodes.push_back(node_of(c));
       s.ensure_unit_loads(nodes, &result.linear_solves);
       const Eigen::Index na = static_cast<Eigen::Index>(active.size());
-      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(na + 1, na + 1);
-      Eigen::VectorXd rhs(na + 1);
+      const Eigen::Index nx = prescribed_approach ? na : na + 1;  // + δ when the force is given
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nx, nx);
+      Eigen::VectorXd rhs(nx);
       for (Eigen::Index b = 0; b < na; ++b) {
         const int cb = active[static_cast<std::size_t>(b)];
         const Vec3 mb = normal.row(cb).transpose();
@@ -160,11 +181,15 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
                                  nodes[static_cast<std::size_t>(b)]) *
               mb);
         }
+        if (prescribed_approach) {
+          rhs(b) = c_dot(cb) * delta - g_bar(cb);
+          continue;
+        }
         M(b, na) = -c_dot(cb);
         M(na, b) = c_dot(cb);
         rhs(b) = -g_bar(cb);
       }
-      rhs(na) = F;
+      if (!prescribed_approach) rhs(na) = F;
       M.topLeftCorner(na, na) =
           0.5 * (M.topLeftCorner(na, na) + M.topLeftCorner(na, na).transpose()).eval();
       const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
@@ -176,7 +201,7 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
       }
       lambda_active = x.head(na);
       solved_set = active;
-      delta = x(na);
+      if (!prescribed_approach) delta = x(na);
       // displacements and linearised gaps of all candidates
       PointMatrix loads(na, 3);
       for (Eigen::Index b = 0; b < na; ++b) {
@@ -204,6 +229,13 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
   }
   if (!failed) result.status = converged ? SolveStatus::kConverged : SolveStatus::kMaxIterations;
   result.approach = delta;
+  if (prescribed_approach) {
+    F = 0.0;  // the force along d the solved λ carry, Σλ_i (m_i·d) with the normals they used
+    for (std::size_t b = 0; b < solved_set.size(); ++b) {
+      F += lambda_active(static_cast<Eigen::Index>(b)) *
+           used_normal.row(solved_set[b]).dot(d.transpose());
+    }
+  }
 
   // displacement from one solve with the contact forces λ_i m_i; tractions, gaps, residuals
   Eigen::VectorXd f = Eigen::VectorXd::Zero(s.num_free);
@@ -235,7 +267,8 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
                                        ? Vec3(used_normal.row(c).transpose())
                                        : sp.normal;
   }
-  s.set_residuals(f, F, delta, &result);
+  // a failed prescribed-approach solve may carry no force: scale its residuals by 1 N, not 0
+  s.set_residuals(f, F > 0.0 ? F : 1.0, delta, &result);
 
   // contact patch in the tangent plane of the displaced surface at the COP
   if (result.status == SolveStatus::kConverged) {
