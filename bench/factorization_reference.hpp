@@ -27,23 +27,39 @@ inline double process_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-inline double factorization_reference_seconds(const TetMesh& mesh,
-                                              const Eigen::SparseMatrix<double>& K,
-                                              double* cpu_seconds = nullptr) {
-  std::vector<int> index(static_cast<std::size_t>(K.rows()), -1);
+// Per global DoF of the mesh: its index among the free DoFs (nodes not fixed), or −1; the count
+// of free DoFs in *count.
+inline std::vector<int> free_dof_index(const TetMesh& mesh, int* count) {
+  std::vector<int> index(static_cast<std::size_t>(3 * mesh.num_nodes()), -1);
   int n = 0;
   for (Eigen::Index i = 0; i < mesh.num_nodes(); ++i) {
     if (mesh.is_fixed(static_cast<int>(i))) continue;
     for (int c = 0; c < 3; ++c) index[static_cast<std::size_t>(3 * i + c)] = n++;
   }
-  std::vector<Eigen::Triplet<double>> entries;
+  *count = n;
+  return index;
+}
+
+// K's entries between free DoFs, renumbered by `index` (free_dof_index), appended to *entries.
+inline void append_free_entries(const Eigen::SparseMatrix<double>& K,
+                                const std::vector<int>& index,
+                                std::vector<Eigen::Triplet<double>>* entries) {
   for (int col = 0; col < K.outerSize(); ++col) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
       const int r = index[static_cast<std::size_t>(it.row())];
       const int c = index[static_cast<std::size_t>(it.col())];
-      if (r >= 0 && c >= 0) entries.emplace_back(r, c, it.value());
+      if (r >= 0 && c >= 0) entries->emplace_back(r, c, it.value());
     }
   }
+}
+
+inline double factorization_reference_seconds(const TetMesh& mesh,
+                                              const Eigen::SparseMatrix<double>& K,
+                                              double* cpu_seconds = nullptr) {
+  int n = 0;
+  const std::vector<int> index = free_dof_index(mesh, &n);
+  std::vector<Eigen::Triplet<double>> entries;
+  append_free_entries(K, index, &entries);
   Eigen::SparseMatrix<double> Kff(n, n);
   Kff.setFromTriplets(entries.begin(), entries.end());
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(n);

@@ -162,12 +162,8 @@ double unsymmetric_reference_seconds(const TetMesh& mesh, const Eigen::SparseMat
                                      const FrictionCoupledResult& r, double mu, const Vec3& m,
                                      const Vec3& plane_point, double force, double* cpu,
                                      double* mismatch) {
-  std::vector<int> index(static_cast<std::size_t>(K.rows()), -1);
   int n = 0;
-  for (Eigen::Index i = 0; i < mesh.num_nodes(); ++i) {
-    if (mesh.is_fixed(static_cast<int>(i))) continue;
-    for (int c = 0; c < 3; ++c) index[static_cast<std::size_t>(3 * i + c)] = n++;
-  }
+  const std::vector<int> index = free_dof_index(mesh, &n);
   std::vector<int> active;
   for (Eigen::Index i = 0; i < mesh.num_nodes(); ++i) {
     if (r.contact.in_contact[static_cast<std::size_t>(i)]) active.push_back(static_cast<int>(i));
@@ -175,13 +171,7 @@ double unsymmetric_reference_seconds(const TetMesh& mesh, const Eigen::SparseMat
   const int na = static_cast<int>(active.size());
   const int size = n + na + 1;
   std::vector<Eigen::Triplet<double>> entries;
-  for (int col = 0; col < K.outerSize(); ++col) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
-      const int row = index[static_cast<std::size_t>(it.row())];
-      const int c = index[static_cast<std::size_t>(it.col())];
-      if (row >= 0 && c >= 0) entries.emplace_back(row, c, it.value());
-    }
-  }
+  append_free_entries(K, index, &entries);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
   for (int a = 0; a < na; ++a) {
     const int node = active[static_cast<std::size_t>(a)];

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "fem/fem_test_meshes.hpp"
 #include "softgrasp/fem/hertz.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
 #include "softgrasp/fem/sphere_fingertip.hpp"
@@ -18,41 +19,9 @@ namespace {
 
 // The block [0, L]×[0, W]×[0, H] as nx×ny×nz cubes of 6 Kuhn tets, the top face z = H fixed.
 TetMesh block(double L, double W, double H, int nx, int ny, int nz) {
-  const auto id = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
-  PointMatrix nodes((nx + 1) * (ny + 1) * (nz + 1), 3);
-  std::vector<int> fixed;
-  for (int k = 0; k <= nz; ++k) {
-    for (int j = 0; j <= ny; ++j) {
-      for (int i = 0; i <= nx; ++i) {
-        nodes.row(id(i, j, k)) << L * i / nx, W * j / ny, H * k / nz;
-        if (k == nz) fixed.push_back(id(i, j, k));
-      }
-    }
-  }
-  constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  TetMatrix tets(6 * nx * ny * nz, 4);
-  Eigen::Index t = 0;
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const auto corner = [&](int bits) {
-          return id(i + (bits & 1), j + ((bits >> 1) & 1), k + ((bits >> 2) & 1));
-        };
-        for (const auto& perm : kPerm) {
-          int bits = 0;
-          tets(t, 0) = corner(0);
-          for (int s = 0; s < 3; ++s) {
-            bits |= 1 << perm[s];
-            tets(t, s + 1) = corner(bits);
-          }
-          const auto p = [&](int c) { return Vec3(nodes.row(tets(t, c)).transpose()); };
-          if (signed_tet_volume(p(0), p(1), p(2), p(3)) < 0) std::swap(tets(t, 2), tets(t, 3));
-          ++t;
-        }
-      }
-    }
-  }
-  return TetMesh(nodes, tets, fixed);
+  return testing::kuhn_grid(testing::evenly_spaced(0.0, L, nx), testing::evenly_spaced(0.0, W, ny),
+                            testing::evenly_spaced(0.0, H, nz),
+                            [nz](int, int, int k) { return k == nz; });
 }
 
 // Frictionless patch test: a block held at its top, pushed up by a rigid plane on its bottom.

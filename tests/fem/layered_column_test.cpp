@@ -17,6 +17,7 @@
 #include <cmath>
 #include <vector>
 
+#include "fem/fem_test_meshes.hpp"
 #include "softgrasp/fem/linear_elasticity.hpp"
 #include "softgrasp/fem/material_field.hpp"
 #include "softgrasp/fem/tet_mesh.hpp"
@@ -34,44 +35,12 @@ struct Column {
 // (i, j, k) at index i + (nx+1)(j + (ny+1) k); layer 1 takes the nz1 boxes below h₁, layer 2 the
 // nz2 above (cells of other heights, so the layers are meshed differently). Bottom nodes fixed.
 TetMesh column_mesh(const Column& c) {
-  const int px = c.nx + 1, py = c.ny + 1, pz = c.nz1 + c.nz2 + 1;
-  PointMatrix nodes(px * py * pz, 3);
-  std::vector<int> fixed;
-  for (int k = 0; k < pz; ++k) {
-    const double z = k <= c.nz1 ? c.h1 * k / c.nz1 : c.h1 + c.h2 * (k - c.nz1) / c.nz2;
-    for (int j = 0; j < py; ++j) {
-      for (int i = 0; i < px; ++i) {
-        const int id = i + px * (j + py * k);
-        nodes.row(id) << c.a * i / c.nx, c.b * j / c.ny, z;
-        if (k == 0) fixed.push_back(id);
-      }
-    }
-  }
-  constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  TetMatrix tets(6 * c.nx * c.ny * (c.nz1 + c.nz2), 4);
-  Eigen::Index t = 0;
-  for (int k = 0; k + 1 < pz; ++k) {
-    for (int j = 0; j < c.ny; ++j) {
-      for (int i = 0; i < c.nx; ++i) {
-        // corner with offset bits (x, y, z) of box (i, j, k)
-        const auto corner = [&](int bits) {
-          return (i + (bits & 1)) + px * ((j + ((bits >> 1) & 1)) + py * (k + ((bits >> 2) & 1)));
-        };
-        for (const auto& perm : kPerm) {
-          int bits = 0;
-          tets(t, 0) = corner(0);
-          for (int s = 0; s < 3; ++s) {
-            bits |= 1 << perm[s];
-            tets(t, s + 1) = corner(bits);
-          }
-          const auto p = [&](int col) { return Vec3(nodes.row(tets(t, col)).transpose()); };
-          if (signed_tet_volume(p(0), p(1), p(2), p(3)) < 0) std::swap(tets(t, 2), tets(t, 3));
-          ++t;
-        }
-      }
-    }
-  }
-  return TetMesh(nodes, tets, fixed);
+  std::vector<double> zs = testing::evenly_spaced(0.0, c.h1, c.nz1);
+  const std::vector<double> upper = testing::evenly_spaced(c.h1, c.h1 + c.h2, c.nz2);
+  zs.insert(zs.end(), upper.begin() + 1, upper.end());
+  return testing::kuhn_grid(testing::evenly_spaced(0.0, c.a, c.nx),
+                            testing::evenly_spaced(0.0, c.b, c.ny), zs,
+                            [](int, int, int k) { return k == 0; });
 }
 
 struct ColumnSolution {

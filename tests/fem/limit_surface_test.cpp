@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include "fem/fem_test_meshes.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/friction.hpp"
 
@@ -31,36 +32,11 @@ struct SyntheticPatch {
 SyntheticPatch make_patch(const std::function<double(double, double)>& pressure, int N = 41) {
   const double half = 1.2 * kA, h = 2 * half / (N - 1);
   const auto id = [&](int i, int j, int k) { return i + N * (j + N * k); };
-  PointMatrix nodes(2 * N * N, 3);
-  std::vector<int> fixed;
-  for (int k = 0; k < 2; ++k) {
-    for (int j = 0; j < N; ++j) {
-      for (int i = 0; i < N; ++i) {
-        nodes.row(id(i, j, k)) << -half + h * i, -half + h * j, h * k;
-        if (k == 1) fixed.push_back(id(i, j, k));
-      }
-    }
-  }
-  constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  TetMatrix tets(6 * (N - 1) * (N - 1), 4);
-  Eigen::Index t = 0;
-  for (int j = 0; j + 1 < N; ++j) {
-    for (int i = 0; i + 1 < N; ++i) {
-      const auto corner = [&](int b) { return id(i + (b & 1), j + ((b >> 1) & 1), (b >> 2) & 1); };
-      for (const auto& perm : kPerm) {
-        int bits = 0;
-        tets(t, 0) = corner(0);
-        for (int s = 0; s < 3; ++s) {
-          bits |= 1 << perm[s];
-          tets(t, s + 1) = corner(bits);
-        }
-        const auto p = [&](int c) { return Vec3(nodes.row(tets(t, c)).transpose()); };
-        if (signed_tet_volume(p(0), p(1), p(2), p(3)) < 0) std::swap(tets(t, 2), tets(t, 3));
-        ++t;
-      }
-    }
-  }
-  SyntheticPatch s{TetMesh(nodes, tets, fixed), {}};
+  std::vector<double> xs(static_cast<std::size_t>(N));
+  for (int i = 0; i < N; ++i) xs[static_cast<std::size_t>(i)] = -half + h * i;
+  SyntheticPatch s{
+      testing::kuhn_grid(xs, xs, {0.0, h}, [](int, int, int k) { return k == 1; }), {}};
+  const PointMatrix& nodes = s.mesh.nodes();
   PlaneContactResult& r = s.result;
   r.status = SolveStatus::kConverged;
   r.displacement = PointMatrix::Zero(nodes.rows(), 3);

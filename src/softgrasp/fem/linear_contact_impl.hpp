@@ -172,18 +172,8 @@ struct LinearContactSolver::Impl {
           if (fi >= 0) f(fi) += p(static_cast<Eigen::Index>(a)) * m(k);
         }
       }
-      const Eigen::VectorXd u = cholesky.solve(f);
       ++*solves;
-      Eigen::VectorXd out(static_cast<Eigen::Index>(candidates.size()));
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
-        double v = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          const int fi = free_index[static_cast<std::size_t>(3 * candidates[c] + k)];
-          if (fi >= 0) v += m(k) * u(fi);
-        }
-        out(static_cast<Eigen::Index>(c)) = v;
-      }
-      return out;
+      return normal_at_candidates(cholesky.solve(f), m);
     };
     return pb;
   }
@@ -218,16 +208,20 @@ struct LinearContactSolver::Impl {
                                                 int* solves) const {
     std::vector<Eigen::Index> columns;
     for (int j : nodes) columns.push_back(normal_loads.column(j));
-    const Eigen::VectorXd w = normal_loads.solve_combination(cholesky, columns, lambda);
     ++*solves;
+    return normal_at_candidates(normal_loads.solve_combination(cholesky, columns, lambda), m);
+  }
+
+  // m·u_c at every candidate c of a free-DoF displacement (fixed DoFs 0).
+  Eigen::VectorXd normal_at_candidates(const Eigen::VectorXd& u_free, const Vec3& m) const {
     Eigen::VectorXd out(static_cast<Eigen::Index>(candidates.size()));
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
       double v = 0.0;
       for (int k = 0; k < 3; ++k) {
-        const int f = free_index[static_cast<std::size_t>(3 * candidates[i] + k)];
-        if (f >= 0) v += m(k) * w(f);
+        const int f = free_index[static_cast<std::size_t>(3 * candidates[c] + k)];
+        if (f >= 0) v += m(k) * u_free(f);
       }
-      out(static_cast<Eigen::Index>(i)) = v;
+      out(static_cast<Eigen::Index>(c)) = v;
     }
     return out;
   }

@@ -280,14 +280,9 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
     if (smooth) {
       // eq. (7) at every candidate (newton_contact_impl.hpp), the plane's gap with m·d = 1
       if (step == 1 && !warm) {
-        if (prescribed) {
-          ell = std::abs(delta);
-          internal::smoothed_cold_lambda(s.candidates, d_node, d_min, k_node, ell, o.smoothing,
-                                         &lambda);
-        } else {
-          ell = internal::smoothed_cold_start(s.candidates, d_node, d_min, k_node, F, o.smoothing,
-                                              &lambda);
-        }
+        ell = internal::smoothed_cold_start(
+            s.candidates, d_node, d_min, k_node, F, o.smoothing,
+            prescribed ? std::optional<double>(delta) : std::nullopt, &lambda);
       }
       const internal::SmoothedProblem problem{
           mesh,  s.field,   o.material_model, element,     s.candidates,     k_node,

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -243,9 +244,9 @@ struct SmoothedProblem {
 };
 
 // The cold start of a smoothed solve from rest: ℓ = F / k of the candidate with the smallest
-// rest gap (the approach of a point load on it) and λ_i = k_i ε / max(g_i − g_min, √ε), g_i the
-// rest gaps (indexed by node), g_min their minimum over the candidates. Returns ℓ.
-// With a prescribed approach ℓ = |δ| is given: smoothed_cold_lambda sets the same λ_i for it.
+// rest gap (the approach of a point load on it), or ℓ = |δ| when the approach δ is prescribed,
+// and λ_i = k_i ε / max(g_i − g_min, √ε), g_i the rest gaps (indexed by node), g_min their
+// minimum over the candidates. Returns ℓ.
 inline void smoothed_cold_lambda(const std::vector<int>& candidates,
                                  const Eigen::VectorXd& rest_gap, double g_min,
                                  const Eigen::VectorXd& k_node, double ell, double smoothing,
@@ -259,12 +260,13 @@ inline void smoothed_cold_lambda(const std::vector<int>& candidates,
 inline double smoothed_cold_start(const std::vector<int>& candidates,
                                   const Eigen::VectorXd& rest_gap, double g_min,
                                   const Eigen::VectorXd& k_node, double F, double smoothing,
+                                  std::optional<double> prescribed_delta,
                                   Eigen::VectorXd* lambda) {
   int closest = candidates.front();
   for (int c : candidates) {
     if (rest_gap(c) < rest_gap(closest)) closest = c;
   }
-  const double ell = F / k_node(closest);
+  const double ell = prescribed_delta ? std::abs(*prescribed_delta) : F / k_node(closest);
   smoothed_cold_lambda(candidates, rest_gap, g_min, k_node, ell, smoothing, lambda);
   return ell;
 }

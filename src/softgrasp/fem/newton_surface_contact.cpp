@@ -255,14 +255,9 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
       delta = internal::stepped_approach(delta_start, *o.approach, step, o.load_steps);
     if (smooth) {
       if (step == 1 && !warm) {
-        if (prescribed) {
-          ell = std::abs(delta);
-          internal::smoothed_cold_lambda(s.candidates, rest_gap, g_min, k_node, ell, o.smoothing,
-                                         &lambda);
-        } else {
-          ell = internal::smoothed_cold_start(s.candidates, rest_gap, g_min, k_node, F, o.smoothing,
-                                              &lambda);
-        }
+        ell = internal::smoothed_cold_start(
+            s.candidates, rest_gap, g_min, k_node, F, o.smoothing,
+            prescribed ? std::optional<double>(delta) : std::nullopt, &lambda);
       }
       const int before = result.iterations;
       status = internal::smoothed_load_step(problem, gap_of, F, &u, &delta, &lambda, &ell,
