@@ -386,13 +386,14 @@ ContactRequest parse_request(const ContactArgs& a) {
                        "friction-coupled curved solve), got smoothed and --surface {}",
                        r.body.text));
   }
+  // a prescribed approach works with every solver, material, contact method and --surface
+  // (refused here, before the --json advice, so that one message says what is wrong)
+  if (r.approach && r.coupled_friction) approach_refuses("--coupled-friction");
+  if (r.approach && r.limit_surface) approach_refuses("--limit-surface");
   if ((r.coupled_friction || r.limit_surface) && !r.json) {
     reject(r.coupled_friction ? "--coupled-friction" : "--limit-surface",
            "reports its results in the JSON output: add --json");
   }
-  // a prescribed approach works with every solver, material, contact method and --surface
-  if (r.approach && r.coupled_friction) approach_refuses("--coupled-friction");
-  if (r.approach && r.limit_surface) approach_refuses("--limit-surface");
   return r;
 }
 
@@ -1094,9 +1095,9 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
     if (r.approach && s.result.status != SolveStatus::kConverged) {
       fmt::print(err,
                  "softgrasp: contact: solver did not converge at approach {:g} m: status {}, {} "
-                 "iterations, residual {:.3g}; try more --max-iterations or --load-steps\n",
+                 "iterations, residual {:.3g}; try more --max-iterations{}\n",
                  *r.approach, fem::to_string(s.result.status), s.result.iterations,
-                 s.result.residual);
+                 s.result.residual, r.uses_newton() ? " or --load-steps" : "");
       return kExitNotConverged;
     }
     if (r.approach) {

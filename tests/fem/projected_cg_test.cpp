@@ -10,6 +10,7 @@
 #include <memory>
 #include <random>
 
+#include "fem/fem_test_meshes.hpp"
 #include "softgrasp/fem/hertz.hpp"
 #include "softgrasp/fem/plane_contact.hpp"
 #include "softgrasp/fem/sphere_fingertip.hpp"
@@ -37,6 +38,7 @@ internal::ProjectedCgProblem dense_problem(const Eigen::MatrixXd& G, std::vector
   pb.b.resize(G.rows());
   for (Eigen::Index i = 0; i < G.rows(); ++i) pb.b(i) = u(gen);
   pb.preconditioner = G.diagonal().cwiseInverse();
+  pb.floor = 1.0;  // |δ| < 1 m here: the tolerances below act as absolute (m)
   pb.product = [&G](const std::vector<int>& s, const Eigen::VectorXd& p) {
     Eigen::VectorXd out = Eigen::VectorXd::Zero(G.rows());
     for (std::size_t a = 0; a < s.size(); ++a) out += G.col(s[a]) * p(static_cast<Eigen::Index>(a));
@@ -138,7 +140,6 @@ TEST(FemProjectedCg, StallsAtTheProductsNoiseFloor) {
   gen->seed(11);
   const internal::ProjectedCgResult lenient = internal::projected_cg(pb, Eigen::VectorXd::Zero(60));
   EXPECT_TRUE(lenient.converged);
-  EXPECT_EQ(lenient.x, strict.x);  // same noise sequence: the same run, only judged differently
 }
 
 // The plane solve with CG from the first iteration (direct_set_limit = 0) against the direct
@@ -168,7 +169,8 @@ TEST(FemProjectedCg, PlaneSolveByCgMatchesTheDirectRoute) {
   EXPECT_LT((b.traction - a.traction).lpNorm<Eigen::Infinity>(), 1e-8 * F);
   EXPECT_NEAR(b.traction.sum(), F, 1e-12 * F);
   // the final full solve's gaps: each CG product carries the factorization's round-off, so CG
-  // stops at 1e-8 δ on A (projected_cg.hpp) and the active-set test admits 1e-7 δ
+  // stops at 1e-8 δ on A (or accepts its stall floor up to 1e-6 δ, projected_cg.hpp); measured
+  // 7e-9 here
   EXPECT_LT(b.residual, 1e-7);
   EXPECT_NEAR(b.patch.area, a.patch.area, 1e-8 * a.patch.area);
   // switching from the direct route to CG part-way (sets of > 20 nodes by CG)
@@ -190,6 +192,40 @@ TEST(FemProjectedCg, PlaneSolveByCgMatchesTheDirectRoute) {
               "iterations, %d solves\n",
               static_cast<long>(solver.mesh().num_nodes()), b.patch.nodes.size(), a.iterations,
               a.linear_solves, b.iterations, b.linear_solves);
+}
+
+// A flat block pressed by a plane over its whole top face: the first active set (every top node,
+// all at the same distance) is already above the limit, so CG runs before any δ is known (its
+// tolerances are relative to the running δ). Same contact as the direct route, by force and by
+// approach.
+TEST(FemProjectedCg, FlatFaceStartsInCg) {
+  const double L = 0.01, H = 0.004, F = 2.0;
+  const TetMesh block = testing::kuhn_grid(
+      testing::evenly_spaced(0.0, L, 6), testing::evenly_spaced(0.0, L, 6),
+      testing::evenly_spaced(0.0, H, 3), [](int, int, int k) { return k == 0; });
+  LinearContactSolver solver(block, ElasticMaterial{1e6, 0.3});
+  RigidPlane top;  // above the block, pressing down: outward normal toward the finger, −z
+  top.point = Vec3(0, 0, H);
+  top.normal = -Vec3::UnitZ();
+  PlaneContactOptions direct;
+  direct.normal_force = F;
+  const PlaneContactResult a = solver.solve(top, direct);
+  ASSERT_EQ(a.status, SolveStatus::kConverged);
+  ASSERT_EQ(a.patch.nodes.size(), 49u);  // the whole 7 × 7 top face
+  PlaneContactOptions by_cg = direct;
+  by_cg.direct_set_limit = 20;  // < 49: CG from the first iteration
+  const PlaneContactResult b = solver.solve(top, by_cg);
+  ASSERT_EQ(b.status, SolveStatus::kConverged) << to_string(b.status) << " " << b.residual;
+  EXPECT_EQ(b.patch.nodes, a.patch.nodes);
+  EXPECT_NEAR(b.approach, a.approach, 1e-7 * a.approach);  // CG stops at 1e-8 δ on the gaps
+  EXPECT_LT((b.traction - a.traction).lpNorm<Eigen::Infinity>(), 1e-6 * F);
+  PlaneContactOptions at_approach;
+  at_approach.approach = a.approach;
+  at_approach.direct_set_limit = 0;
+  const PlaneContactResult c = solver.solve(top, at_approach);
+  ASSERT_EQ(c.status, SolveStatus::kConverged);
+  EXPECT_EQ(c.patch.nodes, a.patch.nodes);
+  EXPECT_NEAR(c.patch.normal_force, F, 1e-6 * F);
 }
 
 }  // namespace

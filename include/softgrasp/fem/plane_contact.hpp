@@ -36,8 +36,11 @@ struct RigidPlane {
 
 /// Why a solve stopped. Anything but kConverged means the numbers must not be used.
 enum class SolveStatus {
-  kConverged,            ///< exact complementarity reached (active set unchanged)
-  kMaxIterations,        ///< the active set still changed after max_iterations
+  /// complementarity reached (active set unchanged): exact on the direct condensed route, to
+  /// ≤ 1e-6 δ on the gaps where projected CG solved a large set (direct_set_limit)
+  kConverged,
+  /// the active set still changed after max_iterations (or projected CG stalled above 1e-6 δ)
+  kMaxIterations,
   kFactorizationFailed,  ///< the stiffness was not positive definite (e.g. unconstrained body)
   kSingularContact,      ///< the condensed contact system was singular
   kInvertedElement,      ///< a tet inverted (J ≤ 0) and no shorter Newton step avoided it

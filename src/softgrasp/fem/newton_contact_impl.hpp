@@ -243,10 +243,8 @@ struct SmoothedProblem {
   bool prescribed_approach;
 };
 
-// The cold start of a smoothed solve from rest: ℓ = F / k of the candidate with the smallest
-// rest gap (the approach of a point load on it), or ℓ = |δ| when the approach δ is prescribed,
-// and λ_i = k_i ε / max(g_i − g_min, √ε), g_i the rest gaps (indexed by node), g_min their
-// minimum over the candidates. Returns ℓ.
+// λ_i = k_i ε / max(g_i − g_min, √ε), ε = (smoothing·ℓ)², g_i the rest gaps (indexed by node),
+// g_min their minimum over the candidates.
 inline void smoothed_cold_lambda(const std::vector<int>& candidates,
                                  const Eigen::VectorXd& rest_gap, double g_min,
                                  const Eigen::VectorXd& k_node, double ell, double smoothing,
@@ -257,6 +255,10 @@ inline void smoothed_cold_lambda(const std::vector<int>& candidates,
   }
 }
 
+// The cold start of a smoothed solve from rest: ℓ = F / k of the candidate with the smallest
+// rest gap (the approach of a point load on it), or, with the approach δ prescribed, ℓ =
+// max(|δ|, δ − g_min) (> 0 once δ passes first touch, also at δ = 0 on an overlapping start),
+// and λ_i from smoothed_cold_lambda. Returns ℓ.
 inline double smoothed_cold_start(const std::vector<int>& candidates,
                                   const Eigen::VectorXd& rest_gap, double g_min,
                                   const Eigen::VectorXd& k_node, double F, double smoothing,
@@ -266,7 +268,9 @@ inline double smoothed_cold_start(const std::vector<int>& candidates,
   for (int c : candidates) {
     if (rest_gap(c) < rest_gap(closest)) closest = c;
   }
-  const double ell = prescribed_delta ? std::abs(*prescribed_delta) : F / k_node(closest);
+  const double ell = prescribed_delta
+                         ? std::max(std::abs(*prescribed_delta), *prescribed_delta - g_min)
+                         : F / k_node(closest);
   smoothed_cold_lambda(candidates, rest_gap, g_min, k_node, ell, smoothing, lambda);
   return ell;
 }

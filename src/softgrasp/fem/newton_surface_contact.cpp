@@ -95,9 +95,9 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
         po.warm_start = &start;
       }
       result = solve(plane, po);
-      result.approach /= c;
+      result.approach = o.approach ? *o.approach : result.approach / c;  // exactly the given δ
       ContactPatch& p = result.patch;
-      const double F = o.approach ? p.normal_force * c : o.normal_force;
+      const double F = o.approach ? result.traction.sum() * c : o.normal_force;
       p.torsional_friction = F > 0.0 ? p.max_torque / F : 0.0;
       p.e_z = o.friction_coefficient > 0.0 && F > 0.0 ? p.max_torque / (o.friction_coefficient * F)
                                                       : 0.0;

@@ -333,105 +333,96 @@ PlaneContactResult LinearContactSolver::solve(const RigidPlane& plane,
       lambda_active;  // λ on solved_set, the last set the condensed system was solved on
   std::vector<int> solved_set;
   Eigen::VectorXd g(static_cast<Eigen::Index>(nc));
-  double delta = 0.0;
+  double delta = prescribed_approach ? *options.approach : 0.0;
   std::set<std::vector<int>> seen;
   bool cautious = false;
   // sets larger than options.direct_set_limit: projected CG, one full solve per product
-  // (projected_cg.hpp), to a loose tolerance (1e-4 δ) until the set settles, then a tight one
-  // (1e-8 δ, or its round-off floor up to 1e-6 δ); λ over all candidates is the warm start
+  // (projected_cg.hpp), warm-started from the last λ, to a loose tolerance (1e-4 δ) until the
+  // set settles, then a tight one (1e-8 δ, or its round-off floor up to 1e-6 δ)
   bool iterative = false, tight = false;
-  Eigen::VectorXd lambda_all;
   internal::ProjectedCgProblem cg;
   for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
     std::vector<int> nodes;
     for (int c : active) nodes.push_back(s.candidates[static_cast<std::size_t>(c)]);
     if (!iterative && active.size() > options.direct_set_limit) {
       iterative = true;
-      lambda_all = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nc));
-      for (std::size_t b = 0; b < solved_set.size(); ++b) {
-        lambda_all(solved_set[b]) = lambda_active(static_cast<Eigen::Index>(b));
-      }
       cg = s.plane_cg_problem(m, d, &result.linear_solves);
+      cg.floor = 1e-9 * s.length_scale;
       if (prescribed_approach) {
         cg.approach = *options.approach;
       } else {
         cg.force = F;
       }
     }
+    double gap_tol = 0.0;
     if (iterative) {
+      Eigen::VectorXd previous = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nc));
+      for (std::size_t b = 0; b < solved_set.size(); ++b) {
+        previous(solved_set[b]) = lambda_active(static_cast<Eigen::Index>(b));
+      }
       cg.set = active;
       Eigen::VectorXd x0(static_cast<Eigen::Index>(active.size()));
       for (std::size_t b = 0; b < active.size(); ++b) {
-        x0(static_cast<Eigen::Index>(b)) = lambda_all(active[b]);
+        x0(static_cast<Eigen::Index>(b)) = previous(active[b]);
       }
-      const double scale = std::max(std::abs(delta), 1e-9 * s.length_scale);
-      cg.tolerance = (tight ? 1e-8 : 1e-4) * scale;
-      cg.stall_tolerance = (tight ? 1e-6 : 1e-4) * scale;
+      cg.tolerance = tight ? 1e-8 : 1e-4;  // relative to δ (projected_cg.hpp)
+      cg.stall_tolerance = tight ? 1e-6 : 1e-4;
       const internal::ProjectedCgResult cr = internal::projected_cg(cg, std::move(x0));
       lambda_active = cr.x;
       solved_set = active;
       delta = cr.delta;
-      // CG ran out of products or stalled above its floor: kMaxIterations with the residual
-      if (!cr.converged) break;
-      lambda_all.setZero();
-      for (std::size_t b = 0; b < active.size(); ++b) {
-        lambda_all(active[b]) = lambda_active(static_cast<Eigen::Index>(b));
-      }
+      // the tight solve's stall above its floor (or its budget) is final: kMaxIterations with the
+      // residual; a loose solve only guides the set (its residual widens the gap test)
+      if (!cr.converged && tight) break;
       g = d.array() - delta;
       g += cr.Gx;
-      const double gap_tol = 10.0 * std::max(cg.tolerance, cr.gap_residual);
-      std::vector<int> next = next_active_set(active, lambda_active, g, gap_tol, cautious);
-      if (next == active) {
-        if (tight) {
-          result.status = SolveStatus::kConverged;
-          break;
+      gap_tol = 10.0 * std::max(cg.tolerance * std::max(std::abs(delta), cg.floor),
+                                cr.gap_residual);
+    } else {
+      s.ensure_columns(nodes, m, &result.linear_solves);
+      const Eigen::Index na = static_cast<Eigen::Index>(active.size());
+      const Eigen::Index nx = prescribed_approach ? na : na + 1;  // + δ when the force is given
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nx, nx);
+      Eigen::VectorXd rhs(nx);
+      for (Eigen::Index b = 0; b < na; ++b) {
+        const Eigen::Index jb = s.normal_loads.column(nodes[static_cast<std::size_t>(b)]);
+        for (Eigen::Index a = 0; a < na; ++a) {
+          M(a, b) =
+              s.normal_loads.gram()(s.normal_loads.column(nodes[static_cast<std::size_t>(a)]), jb);
         }
-        tight = true;
-        continue;
+        if (prescribed_approach) {
+          rhs(b) = *options.approach - d(active[static_cast<std::size_t>(b)]);
+          continue;
+        }
+        M(b, na) = -1.0;
+        M(na, b) = 1.0;
+        rhs(b) = -d(active[static_cast<std::size_t>(b)]);
       }
-      if (next.empty()) next.push_back(active.front());
-      if (!seen.insert(active).second) cautious = true;
-      active.swap(next);
-      continue;
-    }
-    s.ensure_columns(nodes, m, &result.linear_solves);
-    const Eigen::Index na = static_cast<Eigen::Index>(active.size());
-    const Eigen::Index nx = prescribed_approach ? na : na + 1;  // + δ when the force is given
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nx, nx);
-    Eigen::VectorXd rhs(nx);
-    for (Eigen::Index b = 0; b < na; ++b) {
-      const Eigen::Index jb = s.normal_loads.column(nodes[static_cast<std::size_t>(b)]);
-      for (Eigen::Index a = 0; a < na; ++a) {
-        M(a, b) = s.normal_loads.gram()(s.normal_loads.column(nodes[static_cast<std::size_t>(a)]), jb);
+      if (!prescribed_approach) rhs(na) = F;
+      M.topLeftCorner(na, na) =
+          0.5 * (M.topLeftCorner(na, na) + M.topLeftCorner(na, na).transpose()).eval();
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+      const Eigen::VectorXd x = lu.solve(rhs);
+      if (!x.allFinite() || (M * x - rhs).norm() > 1e-8 * (rhs.norm() + 1e-300)) {
+        result.status = SolveStatus::kSingularContact;
+        break;
       }
-      if (prescribed_approach) {
-        rhs(b) = *options.approach - d(active[static_cast<std::size_t>(b)]);
-        continue;
-      }
-      M(b, na) = -1.0;
-      M(na, b) = 1.0;
-      rhs(b) = -d(active[static_cast<std::size_t>(b)]);
+      lambda_active = x.head(na);
+      solved_set = active;
+      delta = prescribed_approach ? *options.approach : x(na);
+      // gaps of all candidates
+      g = d.array() - delta;
+      g += s.candidate_normal_displacement(nodes, lambda_active, m, &result.linear_solves);
+      gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
     }
-    if (!prescribed_approach) rhs(na) = F;
-    M.topLeftCorner(na, na) =
-        0.5 * (M.topLeftCorner(na, na) + M.topLeftCorner(na, na).transpose()).eval();
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
-    const Eigen::VectorXd x = lu.solve(rhs);
-    if (!x.allFinite() || (M * x - rhs).norm() > 1e-8 * (rhs.norm() + 1e-300)) {
-      result.status = SolveStatus::kSingularContact;
-      break;
-    }
-    lambda_active = x.head(na);
-    solved_set = active;
-    delta = prescribed_approach ? *options.approach : x(na);
-    // gaps of all candidates
-    g = d.array() - delta;
-    g += s.candidate_normal_displacement(nodes, lambda_active, m, &result.linear_solves);
-    const double gap_tol = 1e-10 * std::max(std::abs(delta), 1e-9 * s.length_scale);
     std::vector<int> next = next_active_set(active, lambda_active, g, gap_tol, cautious);
     if (next == active) {
-      result.status = SolveStatus::kConverged;
-      break;
+      if (!iterative || tight) {
+        result.status = SolveStatus::kConverged;
+        break;
+      }
+      tight = true;  // the set settled under the loose CG solve: solve it tightly, check again
+      continue;
     }
     if (next.empty()) {  // all λ ≤ 0 (not with Σλ = F > 0): keep the closest node
       next.push_back(active.front());

@@ -23,11 +23,15 @@ struct ProjectedCgProblem {
   Eigen::VectorXd preconditioner;     ///< > 0 per candidate: ≈ 1/G_ii (N/m), Jacobi
   std::optional<double> force;        ///< F (N) when the force is given
   double approach = 0.0;              ///< δ (m) when `force` is unset
-  double tolerance = 0.0;             ///< stop when max_A |g_i| ≤ this (m), g = b + Gx − δ
+  /// Tolerances relative to the approach: stop when max_A |g_i| ≤ tolerance · max(|δ|, floor),
+  /// g = b + Gx − δ, δ the current iterate's (not known before the solve when F is given).
+  double tolerance = 0.0;
   /// Converged also when CG stops short of `tolerance` (the gaps stall: no new best for 8
-  /// products; a breakdown; the budget) at or below this (m): the floor set by the products'
-  /// round-off (≈ cond(K)·ε relative; 7e-9 δ at 4.4k nodes, 8e-8 δ at 59k measured).
+  /// products; a breakdown; the budget) at or below stall_tolerance · max(|δ|, floor): the floor
+  /// set by the products' round-off (≈ cond(K)·ε relative; 7e-9 δ at 4.4k nodes, 8e-8 δ at 59k
+  /// measured).
   double stall_tolerance = 0.0;
+  double floor = 0.0;                 ///< the smallest δ scale (m), for δ ≈ 0
   int max_products = 1000;            ///< products with G at most
   /// (A, p over A in A's order) ↦ G_{:,A} p over every candidate (length m).
   std::function<Eigen::VectorXd(const std::vector<int>&, const Eigen::VectorXd&)> product;
@@ -86,6 +90,7 @@ inline ProjectedCgResult projected_cg(const ProjectedCgProblem& pb, Eigen::Vecto
   constexpr int kPatience = 8;
   ProjectedCgResult best;
   int since_best = 0;
+  auto scale = [&](double delta) { return std::max(std::abs(delta), pb.floor); };
   for (;;) {
     out.gap_residual = gaps(r, &out.delta).cwiseAbs().maxCoeff();
     if (best.products == 0 || out.gap_residual < best.gap_residual) {
@@ -94,7 +99,7 @@ inline ProjectedCgResult projected_cg(const ProjectedCgProblem& pb, Eigen::Vecto
     } else {
       ++since_best;
     }
-    if (out.gap_residual <= pb.tolerance) break;
+    if (out.gap_residual <= pb.tolerance * scale(out.delta)) break;
     if (since_best >= kPatience || out.products >= pb.max_products || !(rz > 0.0)) break;
     const Eigen::VectorXd Gp = pb.product(pb.set, p);
     ++out.products;
@@ -111,7 +116,8 @@ inline ProjectedCgResult projected_cg(const ProjectedCgProblem& pb, Eigen::Vecto
     rz = rz_next;
   }
   best.products = out.products;
-  best.converged = best.gap_residual <= std::max(pb.tolerance, pb.stall_tolerance);
+  best.converged =
+      best.gap_residual <= std::max(pb.tolerance, pb.stall_tolerance) * scale(best.delta);
   return best;
 }
 
