@@ -558,45 +558,20 @@ class ContactSolver {
     }
   }
 
-  PlaneContactResult solve(const fem::RigidPlane& plane, double force) {
+  // The plane at force F, or advanced by a prescribed δ (`approach`: Σλ the result).
+  PlaneContactResult solve(const fem::RigidPlane& plane, double force,
+                           std::optional<double> approach = std::nullopt) {
     if (linear_) {
       fem::PlaneContactOptions o;
-      o.normal_force = force;
+      if (!approach) o.normal_force = force;
+      o.approach = approach;
       o.friction_coefficient = request_.mu;
       if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
       return linear_->solve(plane, o);
     }
-    return newton_->solve(plane, newton_options(force));
-  }
-
-  // The plane advanced by a prescribed δ: Σλ the result (either solver).
-  PlaneContactResult solve_at_approach(const fem::RigidPlane& plane, double approach) {
-    if (newton_) {
-      fem::NewtonContactOptions o = newton_options(1.0);
-      o.approach = approach;
-      return newton_->solve(plane, o);
-    }
-    fem::PlaneContactOptions o;
+    fem::NewtonContactOptions o = newton_options(approach ? 1.0 : force);
     o.approach = approach;
-    o.friction_coefficient = request_.mu;
-    if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
-    return linear_->solve(plane, o);
-  }
-
-  // A curved rigid body moved by a prescribed δ along `direction`: Σλ_i (m_i·d) the result.
-  PlaneContactResult solve_at_approach(const fem::RigidSurface& body, const Vec3& direction,
-                                       double approach) {
-    if (newton_) {
-      fem::NewtonContactOptions o = newton_options(1.0);
-      o.approach = approach;
-      return newton_->solve(body, direction, o);
-    }
-    fem::SurfaceContactOptions o;
-    o.approach = approach;
-    o.friction_coefficient = request_.mu;
-    o.approach_direction = direction;
-    if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
-    return linear_->solve(body, o);
+    return newton_->solve(plane, o);
   }
 
   fem::NewtonContactOptions newton_options(double force) const {
@@ -612,12 +587,18 @@ class ContactSolver {
     return o;
   }
 
-  // A curved rigid body moved toward the finger along `direction` (the Newton solver: active set
-  // or the smoothed eq. 7).
-  PlaneContactResult solve(const fem::RigidSurface& body, const Vec3& direction, double force) {
-    if (newton_) return newton_->solve(body, direction, newton_options(force));
+  // A curved rigid body moved toward the finger along `direction` at force F, or by a prescribed
+  // δ (`approach`: Σλ_i (m_i·d) the result).
+  PlaneContactResult solve(const fem::RigidSurface& body, const Vec3& direction, double force,
+                           std::optional<double> approach = std::nullopt) {
+    if (newton_) {
+      fem::NewtonContactOptions o = newton_options(approach ? 1.0 : force);
+      o.approach = approach;
+      return newton_->solve(body, direction, o);
+    }
     fem::SurfaceContactOptions o;
-    o.normal_force = force;
+    if (!approach) o.normal_force = force;
+    o.approach = approach;
     o.friction_coefficient = request_.mu;
     o.approach_direction = direction;
     if (request_.max_iterations > 0) o.max_iterations = request_.max_iterations;
@@ -791,9 +772,7 @@ nlohmann::json sample_json(const Sample& s, const ContactRequest& r, const Finge
                   {"peak_pressure", h.peak_pressure}};
   } else if (finger.hertz_radius) {
     // two bodies: 1/R = 1/R1 + 1/R2 (REFERENCES §3); a plane has 1/R2 = 0
-    const double radius = r.body.shape == fem::RigidSurfaceShape::kSphere
-                              ? 1.0 / (1.0 / *finger.hertz_radius + 1.0 / r.body.radius)
-                              : *finger.hertz_radius;
+    const double radius = two_body_radius(*finger.hertz_radius, r.body);
     const fem::HertzContact h = fem::hertz_sphere_on_plane(
         radius, r.material.youngs_modulus, r.material.poissons_ratio, s.force);
     j["hertz"] = {{"radius", radius},
@@ -1086,10 +1065,8 @@ int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err) {
     const double f = r.forces[i];
     const Clock::time_point t0 = Clock::now();
     Sample s{f,
-             r.approach ? (curved ? solver.solve_at_approach(body, plane.normal, *r.approach)
-                                  : solver.solve_at_approach(plane, *r.approach))
-             : curved   ? solver.solve(body, plane.normal, f)
-                        : solver.solve(plane, f),
+             curved ? solver.solve(body, plane.normal, f, r.approach)
+                    : solver.solve(plane, f, r.approach),
              0.0, std::nullopt, nullptr};
     s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     if (r.approach && s.result.status != SolveStatus::kConverged) {

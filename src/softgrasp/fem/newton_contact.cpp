@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "contact_patch_internal.hpp"
+#include "approach_check.hpp"
 #include "newton_contact_impl.hpp"
 #include "softgrasp/core/error.hpp"
 #include "sparse_cholesky.hpp"
@@ -183,7 +184,10 @@ PlaneContactResult NewtonContactSolver::solve(const RigidPlane& plane,
   // prescribed approach: δ (from `point` along m) past the first touch d_min; the load steps
   // advance the plane from d_min (or a warm start's δ) to it
   const bool prescribed = o.approach.has_value();
-  if (prescribed) internal::check_approach_reaches(*o.approach, d_min, "plane");
+  if (prescribed) {
+    internal::check_approach_reaches("NewtonContactOptions.approach", *o.approach, d_min,
+                                     "plane");
+  }
   double delta_start = d_min;
 
   PlaneContactResult result;

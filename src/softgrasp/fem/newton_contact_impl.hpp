@@ -127,18 +127,6 @@ namespace internal {
 // The checks of NewtonContactOptions shared by both solves (one-line InvalidInput naming the
 // field and value); num_nodes sizes external_load and warm_start.
 void check_newton_options(const NewtonContactOptions& o, Eigen::Index num_nodes);
-
-// A prescribed approach must reach the finger: δ > first_touch (m), else InvalidInput naming
-// the value and the minimum. `body` names the rigid body ("plane", "sphere", ...).
-inline void check_approach_reaches(double approach, double first_touch, const char* body) {
-  if (!(approach > first_touch)) {
-    throw InvalidInput(fmt::format(
-        "NewtonContactOptions.approach: {} m does not reach the finger: the {} must advance more "
-        "than {} m along the approach direction (its first touch)",
-        approach, body, first_touch));
-  }
-}
-
 // The approach of load step `step` of `steps` with a prescribed approach: equal increments from
 // `start` (the first touch, or a warm start's δ) to `target`; the last step is exactly `target`.
 inline double stepped_approach(double start, double target, int step, int steps) {

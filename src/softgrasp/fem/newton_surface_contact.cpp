@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "contact_patch_internal.hpp"
+#include "approach_check.hpp"
 #include "newton_contact_impl.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/rigid_surface.hpp"
@@ -126,11 +127,12 @@ PlaneContactResult NewtonContactSolver::solve(const RigidSurface& surface,
   // prescribed approach: δ past the first touch; the load steps advance the body from there (or
   // from a warm start's δ) to it
   const bool prescribed = o.approach.has_value();
-  double first_touch = std::numeric_limits<double>::infinity();
-  for (int c : s.candidates)
-    first_touch = std::min(first_touch, touch_approach(surface, d, rest(c)));
-  if (prescribed)
-    internal::check_approach_reaches(*o.approach, first_touch, to_string(surface.shape));
+  const double first_touch =
+      prescribed ? internal::first_touch(surface, d, mesh, s.candidates) : 0.0;
+  if (prescribed) {
+    internal::check_approach_reaches("NewtonContactOptions.approach", *o.approach, first_touch,
+                                     to_string(surface.shape));
+  }
   double delta_start = first_touch;
   const double first_approach =
       prescribed ? internal::stepped_approach(first_touch, *o.approach, 1, o.load_steps) : 0.0;

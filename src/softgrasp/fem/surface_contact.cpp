@@ -12,6 +12,7 @@
 #include <set>
 
 #include "contact_patch_internal.hpp"
+#include "approach_check.hpp"
 #include "linear_contact_impl.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/rigid_surface.hpp"
@@ -85,18 +86,10 @@ PlaneContactResult LinearContactSolver::solve(const RigidSurface& surface,
   const Eigen::Index nci = static_cast<Eigen::Index>(nc);
   auto node_of = [&](int c) { return s.candidates[static_cast<std::size_t>(c)]; };
   auto rest = [&](int c) -> Vec3 { return s.mesh.nodes().row(node_of(c)).transpose(); };
-  if (prescribed_approach) {
-    // the body must reach a candidate: δ beyond the first touch min_c touch_approach(X_c)
-    double first_touch = std::numeric_limits<double>::infinity();
-    for (std::size_t c = 0; c < nc; ++c) {
-      first_touch = std::min(first_touch, touch_approach(surface, d, rest(static_cast<int>(c))));
-    }
-    if (!(*options.approach > first_touch)) {
-      throw InvalidInput(fmt::format(
-          "SurfaceContactOptions.approach: {} m does not reach the finger: the {} must advance "
-          "more than {} m along the approach direction (its first touch)",
-          *options.approach, to_string(surface.shape), first_touch));
-    }
+  if (prescribed_approach) {  // the body must reach a candidate: δ beyond the first touch
+    internal::check_approach_reaches("SurfaceContactOptions.approach", *options.approach,
+                                     internal::first_touch(surface, d, s.mesh, s.candidates),
+                                     to_string(surface.shape));
   }
 
   // the state: candidate displacements u (3·nc, from the condensed solve) and the approach δ
