@@ -1,7 +1,7 @@
 #pragma once
 // The common unit of the FEM benchmarks: one sparse Cholesky factorization + one solve of the
 // free-DoF stiffness K_ff (K without the fixed DoFs), with the factorization the solvers use
-// (src/softgrasp/fem/sparse_cholesky.hpp), in seconds (the least of 3 runs): wall time, and the process CPU time in
+// (src/softgrasp/fem/linalg/sparse_cholesky.hpp), in seconds (the least of 3 runs): wall time, and the process CPU time in
 // `cpu_seconds` when given (steadier than wall time on a loaded machine; equal to the work when
 // CHOLMOD/OpenBLAS run one thread: OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1).
 
@@ -15,8 +15,8 @@
 
 #include <Eigen/SparseCore>
 
-#include "softgrasp/fem/sparse_cholesky.hpp"
-#include "softgrasp/fem/tet_mesh.hpp"
+#include "softgrasp/fem/linalg/sparse_cholesky.hpp"
+#include "softgrasp/fem/mesh/tet_mesh.hpp"
 
 namespace softgrasp::fem {
 

@@ -1,6 +1,6 @@
 // FEM contact benchmarks (issue 3 item 9): each solve reported as a ratio to one sparse Cholesky
 // factorization + one solve of the same free-DoF stiffness K_ff, measured in the same run with
-// the factorization the solvers use (src/softgrasp/fem/sparse_cholesky.hpp: CHOLMOD supernodal
+// the factorization the solvers use (src/softgrasp/fem/linalg/sparse_cholesky.hpp: CHOLMOD supernodal
 // when found). Goals: a frictionless linear contact solve ≤ 3 such factorizations, the
 // neo-Hookean pad at 25 N from rest ≤ 20, each further warm-started sweep point ≤ 5.
 // Each case runs once (Iterations(1)); the counters carry the figures (docs/performance.md):
@@ -18,15 +18,15 @@
 #endif
 
 #include "factorization_reference.hpp"
-#include "softgrasp/fem/force_sweep.hpp"
-#include "softgrasp/fem/friction_coupled.hpp"
-#include "softgrasp/fem/hertz.hpp"
-#include "softgrasp/fem/newton_contact.hpp"
-#include "softgrasp/fem/pad_fingertip.hpp"
-#include "softgrasp/fem/plane_contact.hpp"
-#include "softgrasp/fem/rigid_surface.hpp"
-#include "softgrasp/fem/sparse_cholesky.hpp"
-#include "softgrasp/fem/sphere_fingertip.hpp"
+#include "softgrasp/fem/contact/force_sweep.hpp"
+#include "softgrasp/fem/friction/friction_coupled.hpp"
+#include "softgrasp/fem/contact/hertz.hpp"
+#include "softgrasp/fem/contact/newton_contact.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
+#include "softgrasp/fem/contact/plane_contact.hpp"
+#include "softgrasp/fem/contact/rigid_surface.hpp"
+#include "softgrasp/fem/linalg/sparse_cholesky.hpp"
+#include "softgrasp/fem/fingertip/sphere_fingertip.hpp"
 
 namespace softgrasp::fem {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "softgrasp/fem/hertz.hpp"
-#include "softgrasp/fem/newton_contact.hpp"
-#include "softgrasp/fem/sphere_fingertip.hpp"
+#include "softgrasp/fem/contact/hertz.hpp"
+#include "softgrasp/fem/contact/newton_contact.hpp"
+#include "softgrasp/fem/fingertip/sphere_fingertip.hpp"
 
 namespace softgrasp::fem {
 namespace {

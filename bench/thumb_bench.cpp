@@ -2,7 +2,7 @@
 // neo-Hookean Newton, active set, load steps of 0.5 N) of the parametric thumb at each mesh
 // level, with the locking-free averaged nodal pressure element against linear tets on the same
 // mesh, as wall time and as a ratio to one sparse factorization + solve of that mesh's linear
-// K_ff measured in the same run (src/softgrasp/fem/sparse_cholesky.hpp, as bench_fem). Meshing
+// K_ff measured in the same run (src/softgrasp/fem/linalg/sparse_cholesky.hpp, as bench_fem). Meshing
 // (gmsh) is outside the timing. Counters: nodes, Newton iterations, factorizations, contact
 // area (mm²), reference (s), ratio.
 // Run: build/<dir>/bench/bench_thumb --benchmark_filter='level:[01]'   (level 2 takes minutes)
@@ -15,10 +15,10 @@
 #include <map>
 #include <vector>
 
-#include "softgrasp/fem/linear_elasticity.hpp"
-#include "softgrasp/fem/sparse_cholesky.hpp"
-#include "softgrasp/fem/thumb.hpp"
-#include "softgrasp/fem/tissue_press.hpp"
+#include "softgrasp/fem/material/linear_elasticity.hpp"
+#include "softgrasp/fem/linalg/sparse_cholesky.hpp"
+#include "softgrasp/fem/tissue/thumb.hpp"
+#include "softgrasp/fem/tissue/tissue_press.hpp"
 
 namespace softgrasp::fem {
 namespace {

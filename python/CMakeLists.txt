@@ -16,16 +16,16 @@ set(SOFTGRASP_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
 
 # Docstrings: generated from the `///` comments of the headers the module binds (written once).
 set(_doc_headers
-  core/error.hpp core/types.hpp geometry/polytope_depth.hpp
-  contact/contact.hpp contact/contact_frame.hpp contact/friction_cone.hpp
-  contact/linearization.hpp contact/soft_finger.hpp
-  wrench/contact_wrench_set.hpp wrench/convex_hull.hpp wrench/grasp_matrix.hpp
-  wrench/grasp_quality.hpp wrench/grasp_wrench_space.hpp
-  fem/force_sweep.hpp fem/friction.hpp fem/hertz.hpp fem/linear_elasticity.hpp
-  fem/mesh_readers.hpp fem/neo_hookean.hpp fem/newton_contact.hpp fem/pad_fingertip.hpp
-  fem/plane_contact.hpp fem/rigid_surface.hpp fem/sphere_fingertip.hpp fem/tet_mesh.hpp
-  fem/vtu_writer.hpp grasp/paper_experiment.hpp grasp/scene.hpp grasp/contact_detection.hpp
-  grasp/pad_contact.hpp grasp/grasp_analysis.hpp io/scene_file.hpp)
+  core/error.hpp core/types.hpp geometry/polytope_depth.hpp contact/contact.hpp
+  contact/contact_frame.hpp contact/friction_cone.hpp contact/linearization.hpp
+  contact/soft_finger.hpp wrench/contact_wrench_set.hpp wrench/convex_hull.hpp
+  wrench/grasp_matrix.hpp wrench/grasp_quality.hpp wrench/grasp_wrench_space.hpp
+  fem/contact/force_sweep.hpp fem/friction/friction.hpp fem/contact/hertz.hpp
+  fem/material/linear_elasticity.hpp fem/mesh/mesh_readers.hpp fem/material/neo_hookean.hpp
+  fem/contact/newton_contact.hpp fem/fingertip/pad_fingertip.hpp fem/contact/plane_contact.hpp
+  fem/contact/rigid_surface.hpp fem/fingertip/sphere_fingertip.hpp fem/mesh/tet_mesh.hpp
+  fem/contact/vtu_writer.hpp grasp/paper_experiment.hpp grasp/scene.hpp
+  grasp/contact_detection.hpp grasp/pad_contact.hpp grasp/grasp_analysis.hpp io/scene_file.hpp)
 list(TRANSFORM _doc_headers PREPEND ${PROJECT_SOURCE_DIR}/include/softgrasp/)
 list(APPEND _doc_headers ${PROJECT_SOURCE_DIR}/apps/softgrasp/quality_command.hpp
      ${PROJECT_SOURCE_DIR}/apps/softgrasp/grasp_command.hpp)

@@ -21,20 +21,20 @@
 
 #include "cli.hpp"
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/element_kind.hpp"
-#include "softgrasp/fem/force_sweep.hpp"
-#include "softgrasp/fem/friction.hpp"
-#include "softgrasp/fem/friction_coupled.hpp"
-#include "softgrasp/fem/friction_coupled_newton.hpp"
-#include "softgrasp/fem/gmsh_mesher.hpp"
-#include "softgrasp/fem/hertz.hpp"
-#include "softgrasp/fem/mesh_readers.hpp"
-#include "softgrasp/fem/newton_contact.hpp"
-#include "softgrasp/fem/pad_fingertip.hpp"
-#include "softgrasp/fem/plane_contact.hpp"
-#include "softgrasp/fem/rigid_surface.hpp"
-#include "softgrasp/fem/sphere_fingertip.hpp"
-#include "softgrasp/fem/vtu_writer.hpp"
+#include "softgrasp/fem/material/element_kind.hpp"
+#include "softgrasp/fem/contact/force_sweep.hpp"
+#include "softgrasp/fem/friction/friction.hpp"
+#include "softgrasp/fem/friction/friction_coupled.hpp"
+#include "softgrasp/fem/friction/friction_coupled_newton.hpp"
+#include "softgrasp/fem/mesh/gmsh_mesher.hpp"
+#include "softgrasp/fem/contact/hertz.hpp"
+#include "softgrasp/fem/mesh/mesh_readers.hpp"
+#include "softgrasp/fem/contact/newton_contact.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
+#include "softgrasp/fem/contact/plane_contact.hpp"
+#include "softgrasp/fem/contact/rigid_surface.hpp"
+#include "softgrasp/fem/fingertip/sphere_fingertip.hpp"
+#include "softgrasp/fem/contact/vtu_writer.hpp"
 #include "softgrasp/io/mesh_file.hpp"
 #include "staged_files.hpp"
 #include "svg_plot.hpp"
@@ -662,7 +662,7 @@ struct Sample {
   nlohmann::json limit_surface;                        // --limit-surface, else null
 };
 
-// The limit surface of a converged sample (fem/friction.hpp): samples over CORs at 0.25–16
+// The limit surface of a converged sample (fem/friction/friction.hpp): samples over CORs at 0.25–16
 // contact radii in 8 directions, the least-squares ellipsoid and the pure-torsion point.
 nlohmann::json limit_surface_json(const fem::TetMesh& mesh, const PlaneContactResult& result,
                                   double mu) {

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/force_sweep.hpp"
+#include "softgrasp/fem/contact/force_sweep.hpp"
 
 namespace softgrasp::cli {
 

@@ -20,8 +20,8 @@
 #include "contact_command.hpp"
 #include "option_parsing.hpp"
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/element_kind.hpp"
-#include "softgrasp/fem/vtu_writer.hpp"
+#include "softgrasp/fem/material/element_kind.hpp"
+#include "softgrasp/fem/contact/vtu_writer.hpp"
 #include "staged_files.hpp"
 #include "svg_plot.hpp"
 

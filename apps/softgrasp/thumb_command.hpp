@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// `softgrasp thumb`: the parametric human thumb (fem/thumb.hpp) pressed by a rigid plane at
-/// 0–10 N with the locking-free neo-Hookean element (fem/tissue_press.hpp), optionally after
-/// fitting the tissue modulus to measured contact areas (fem/modulus_fit.hpp), with .vtu/.pvd,
+/// `softgrasp thumb`: the parametric human thumb (fem/tissue/thumb.hpp) pressed by a rigid plane at
+/// 0–10 N with the locking-free neo-Hookean element (fem/tissue/tissue_press.hpp), optionally after
+/// fitting the tissue modulus to measured contact areas (fem/tissue/modulus_fit.hpp), with .vtu/.pvd,
 /// SVG pictures and a JSON summary (docs/cli.md), and the reader of the human fingerpad data
 /// file (data/human_fingerpad.json).
 
@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "softgrasp/fem/modulus_fit.hpp"
-#include "softgrasp/fem/thumb.hpp"
-#include "softgrasp/fem/tissue_press.hpp"
+#include "softgrasp/fem/tissue/modulus_fit.hpp"
+#include "softgrasp/fem/tissue/thumb.hpp"
+#include "softgrasp/fem/tissue/tissue_press.hpp"
 
 namespace CLI {
 class App;

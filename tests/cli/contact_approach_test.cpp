@@ -14,10 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
-#include "softgrasp/fem/hertz.hpp"
-#include "softgrasp/fem/newton_contact.hpp"
-#include "softgrasp/fem/rigid_surface.hpp"
-#include "softgrasp/fem/sphere_fingertip.hpp"
+#include "softgrasp/fem/contact/hertz.hpp"
+#include "softgrasp/fem/contact/newton_contact.hpp"
+#include "softgrasp/fem/contact/rigid_surface.hpp"
+#include "softgrasp/fem/fingertip/sphere_fingertip.hpp"
 #include "testing/cli_runner.hpp"
 
 namespace softgrasp::cli {

@@ -17,8 +17,8 @@
 #include "testing/cli_runner.hpp"
 #include "contact_command.hpp"
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/hertz.hpp"
-#include "softgrasp/fem/sphere_fingertip.hpp"
+#include "softgrasp/fem/contact/hertz.hpp"
+#include "softgrasp/fem/fingertip/sphere_fingertip.hpp"
 #include "svg_plot.hpp"
 
 namespace softgrasp::cli {
@@ -505,7 +505,7 @@ TEST(CliContact, HelpListsTheOptions) {
 
 TEST(CliContact, ElementAutoPicksAnpAboveNu045AndLinearTetsWarn) {
   // a coarse hemisphere (0.5 mm elements, ≈ 1.3 across a) at ν = 0.49: only the choice and its
-  // reporting are checked here (accuracy: tests/fem/locking_test.cpp)
+  // reporting are checked here (accuracy: tests/fem/material/locking_test.cpp)
   const std::vector<std::string> base = {"contact", "--youngs", "1e6", "--poisson", "0.49",
                                          "--force", "0.05", "--resolution", "0.0005", "--json"};
   const Outcome a = run_cli(base);

@@ -11,10 +11,10 @@
 
 #include "cli.hpp"
 #include "contact_command.hpp"
-#include "softgrasp/fem/friction_coupled_newton.hpp"
-#include "softgrasp/fem/hertz.hpp"
-#include "softgrasp/fem/rigid_surface.hpp"
-#include "softgrasp/fem/sphere_fingertip.hpp"
+#include "softgrasp/fem/friction/friction_coupled_newton.hpp"
+#include "softgrasp/fem/contact/hertz.hpp"
+#include "softgrasp/fem/contact/rigid_surface.hpp"
+#include "softgrasp/fem/fingertip/sphere_fingertip.hpp"
 #include "testing/cli_runner.hpp"
 
 namespace softgrasp::cli {

@@ -15,11 +15,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "softgrasp/fem/gmsh_mesher.hpp"
-#include "softgrasp/fem/hertz.hpp"
-#include "softgrasp/fem/newton_contact.hpp"
-#include "softgrasp/fem/rigid_surface.hpp"
-#include "softgrasp/fem/sphere_fingertip.hpp"
+#include "softgrasp/fem/mesh/gmsh_mesher.hpp"
+#include "softgrasp/fem/contact/hertz.hpp"
+#include "softgrasp/fem/contact/newton_contact.hpp"
+#include "softgrasp/fem/contact/rigid_surface.hpp"
+#include "softgrasp/fem/fingertip/sphere_fingertip.hpp"
 #include "softgrasp/io/mesh_file.hpp"
 #include "testing/cli_runner.hpp"
 

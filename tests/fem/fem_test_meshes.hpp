@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/tet_mesh.hpp"
+#include "softgrasp/fem/mesh/tet_mesh.hpp"
 
 namespace softgrasp::fem::testing {
 

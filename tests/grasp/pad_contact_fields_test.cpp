@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "softgrasp/fem/pad_fingertip.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
 #include "softgrasp/grasp/pad_contact.hpp"
 
 namespace softgrasp::grasp {

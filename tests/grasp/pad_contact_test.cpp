@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/pad_fingertip.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
 #include "softgrasp/wrench/grasp_quality.hpp"
 
 namespace softgrasp::grasp {

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/thumb.hpp"
+#include "softgrasp/fem/tissue/thumb.hpp"
 #include "softgrasp/grasp/grasp_analysis.hpp"
 #include "softgrasp/grasp/human_pinch.hpp"
 #include "softgrasp/grasp/pad_contact.hpp"

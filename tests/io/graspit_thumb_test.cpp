@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/surface_capping.hpp"
-#include "softgrasp/fem/thumb.hpp"
+#include "softgrasp/fem/tissue/surface_capping.hpp"
+#include "softgrasp/fem/tissue/thumb.hpp"
 
 namespace softgrasp::io {
 namespace {

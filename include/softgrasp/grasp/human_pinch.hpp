@@ -2,7 +2,7 @@
 /// @file
 /// The human-hand pinch (issue 7 item 5): a built-in two-finger "human" hand — the distal
 /// segments of a thumb and an index finger, each a link with a soft pad made from the parametric
-/// thumb model (fem/thumb.hpp) — holding a small cube, evaluated through analyze_grasp with
+/// thumb model (fem/tissue/thumb.hpp) — holding a small cube, evaluated through analyze_grasp with
 /// rigid point contacts (pcwf), soft fingers with GraspIt!'s analytic mattress-model e_z (sfc)
 /// and the FEM finite-area contacts (finite_area), side by side.
 ///
@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "softgrasp/fem/linear_elasticity.hpp"
-#include "softgrasp/fem/thumb.hpp"
+#include "softgrasp/fem/material/linear_elasticity.hpp"
+#include "softgrasp/fem/tissue/thumb.hpp"
 #include "softgrasp/grasp/grasp_analysis.hpp"
 #include "softgrasp/grasp/scene.hpp"
 

@@ -19,12 +19,12 @@
 
 #include "softgrasp/contact/contact.hpp"
 #include "softgrasp/core/types.hpp"
-#include "softgrasp/fem/linear_elasticity.hpp"
-#include "softgrasp/fem/material_field.hpp"
-#include "softgrasp/fem/neo_hookean.hpp"
-#include "softgrasp/fem/plane_contact.hpp"
-#include "softgrasp/fem/rigid_surface.hpp"
-#include "softgrasp/fem/tet_mesh.hpp"
+#include "softgrasp/fem/material/linear_elasticity.hpp"
+#include "softgrasp/fem/material/material_field.hpp"
+#include "softgrasp/fem/material/neo_hookean.hpp"
+#include "softgrasp/fem/contact/plane_contact.hpp"
+#include "softgrasp/fem/contact/rigid_surface.hpp"
+#include "softgrasp/fem/mesh/tet_mesh.hpp"
 
 namespace softgrasp::grasp {
 

@@ -21,8 +21,8 @@
 #include <Eigen/Core>
 
 #include "softgrasp/core/types.hpp"
-#include "softgrasp/fem/pad_fingertip.hpp"
-#include "softgrasp/fem/plane_contact.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
+#include "softgrasp/fem/contact/plane_contact.hpp"
 #include "softgrasp/hand/dlr_hand.hpp"
 #include "softgrasp/wrench/contact_wrench_set.hpp"
 

@@ -15,7 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "softgrasp/hand/hand.hpp"
-#include "softgrasp/fem/neo_hookean.hpp"
+#include "softgrasp/fem/material/neo_hookean.hpp"
 #include "softgrasp/object/friction_table.hpp"
 #include "softgrasp/object/object.hpp"
 #include "softgrasp/wrench/contact_wrench_set.hpp"

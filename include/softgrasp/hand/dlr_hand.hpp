@@ -29,7 +29,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "softgrasp/fem/pad_fingertip.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
 #include "softgrasp/hand/hand.hpp"
 
 namespace softgrasp::hand {

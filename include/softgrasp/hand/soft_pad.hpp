@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A soft fingertip pad mounted on a link: its FEM model (the parametric pad of
-/// fem/pad_fingertip.hpp or a Gmsh tet mesh), its placement in the link frame, its material, and
+/// fem/fingertip/pad_fingertip.hpp or a Gmsh tet mesh), its placement in the link frame, its material, and
 /// queries the contact pipeline needs (the undeformed outer surface, the pad location angle).
 
 #include <Eigen/Geometry>
@@ -9,15 +9,15 @@
 #include <string>
 
 #include "softgrasp/core/types.hpp"
-#include "softgrasp/fem/linear_elasticity.hpp"
-#include "softgrasp/fem/material_field.hpp"
-#include "softgrasp/fem/pad_fingertip.hpp"
-#include "softgrasp/fem/tet_mesh.hpp"
+#include "softgrasp/fem/material/linear_elasticity.hpp"
+#include "softgrasp/fem/material/material_field.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
+#include "softgrasp/fem/mesh/tet_mesh.hpp"
 #include "softgrasp/object/triangle_mesh.hpp"
 
 namespace softgrasp::hand {
 
-/// A soft pad on a link. The pad's finger frame (fem/pad_fingertip.hpp: x along the finger toward
+/// A soft pad on a link. The pad's finger frame (fem/fingertip/pad_fingertip.hpp: x along the finger toward
 /// the tip, y across, z out of the back of the finger, the pad facing −z) is placed in the link
 /// frame by `placement`.
 struct SoftPad {
@@ -49,7 +49,7 @@ void validate(const SoftPad& pad, const std::string& where = "soft_pad");
 
 /// The pad's undeformed outer (contact) surface in the link frame (m), an open patch with
 /// outward normals (faces counter-clockwise seen from outside the pad).
-/// Parametric pad: the ellipsoid patch S(α, β) of fem/pad_fingertip.hpp on a grid with
+/// Parametric pad: the ellipsoid patch S(α, β) of fem/fingertip/pad_fingertip.hpp on a grid with
 /// α = 0 and β = 0 as grid lines (so the flat point (0, 0, −C) is a vertex) and edges of at
 /// most `max_edge` (m, > 0) along the parameter lines. Mesh file or in-memory mesh: the tet mesh's boundary faces
 /// that have at least one free (not fixed) node, i.e. everything but the glued core face.

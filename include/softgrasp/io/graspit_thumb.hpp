@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "softgrasp/fem/gmsh_mesher.hpp"
+#include "softgrasp/fem/mesh/gmsh_mesher.hpp"
 
 namespace softgrasp::io {
 

@@ -1,65 +1,8 @@
-target_sources(softgrasp PRIVATE
-  averaged_nodal_pressure.cpp
-  element_kind.cpp
-  hertz.cpp
-  force_sweep.cpp
-  friction.cpp
-  friction_coupled.cpp
-  friction_coupled_newton.cpp
-  gmsh_mesher.cpp
-  linear_elasticity.cpp
-  material_field.cpp
-  mesh_readers.cpp
-  modulus_fit.cpp
-  neo_hookean.cpp
-  newton_contact.cpp
-  newton_surface_contact.cpp
-  pad_fingertip.cpp
-  plane_contact.cpp
-  pressure_profile.cpp
-  rigid_surface.cpp
-  surface_contact.cpp
-  sparse_cholesky.cpp
-  sphere_fingertip.cpp
-  surface_capping.cpp
-  tet_mesh.cpp
-  thumb.cpp
-  tissue_press.cpp
-  vtu_writer.cpp)
-
-# CHOLMOD (SuiteSparse, Debian libsuitesparse-dev) through Eigen's CholmodSupport; Debian's
-# SuiteSparse 5 ships no CMake config, so find it by hand. Without it the FEM falls back to
-# Eigen's SimplicialLDLT (about 15x slower, REFERENCES §4).
-find_path(SOFTGRASP_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-find_library(SOFTGRASP_CHOLMOD_LIBRARY cholmod)
-find_library(SOFTGRASP_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
-if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY AND SOFTGRASP_SUITESPARSECONFIG_LIBRARY)
-  message(STATUS "softgrasp FEM: CHOLMOD found (${SOFTGRASP_CHOLMOD_LIBRARY})")
-  target_compile_definitions(softgrasp PRIVATE SOFTGRASP_HAVE_CHOLMOD=1)
-  target_include_directories(softgrasp SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(softgrasp PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
-                        ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
-  # the BLAS under CHOLMOD (OpenBLAS, libopenblas-dev) for the half solves' dense kernels
-  # (sparse_cholesky.cpp); without it they run on Eigen's
-  find_library(SOFTGRASP_BLAS_LIBRARY blas)
-  if(SOFTGRASP_BLAS_LIBRARY)
-    target_compile_definitions(softgrasp PRIVATE SOFTGRASP_HAVE_BLAS=1)
-    target_link_libraries(softgrasp PRIVATE ${SOFTGRASP_BLAS_LIBRARY})
-  endif()
-else()
-  message(STATUS "softgrasp FEM: CHOLMOD not found, using Eigen's SimplicialLDLT")
-endif()
-
-# softgrasp_use_private_factorization(TARGET): lets a test or benchmark include the library's
-# private headers (src/, e.g. softgrasp/fem/sparse_cholesky.hpp) with the library's own CHOLMOD
-# settings, so that the factorization it compiles is the one the library uses.
-function(softgrasp_use_private_factorization target)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  if(SOFTGRASP_CHOLMOD_INCLUDE_DIR AND SOFTGRASP_CHOLMOD_LIBRARY
-     AND SOFTGRASP_SUITESPARSECONFIG_LIBRARY)
-    target_compile_definitions(${target} PRIVATE SOFTGRASP_HAVE_CHOLMOD=1)
-    target_include_directories(${target} SYSTEM PRIVATE ${SOFTGRASP_CHOLMOD_INCLUDE_DIR})
-    target_link_libraries(${target} PRIVATE ${SOFTGRASP_CHOLMOD_LIBRARY}
-                          ${SOFTGRASP_SUITESPARSECONFIG_LIBRARY})
-  endif()
-endfunction()
+# The fingertip FEM (paper Appendix I), one concept per folder; each folder's CMakeLists.txt says
+# what it owns and what it may use. The layers, lowest first: mesh, material, linalg, contact,
+# friction, fingertip, tissue (docs/architecture.md). Private headers (src/softgrasp/fem/*/) are
+# included by their full path "softgrasp/fem/<folder>/<name>.hpp".
+target_include_directories(softgrasp PRIVATE ${PROJECT_SOURCE_DIR}/src)
+foreach(part mesh material linalg contact friction fingertip tissue)
+  add_subdirectory(${part})
+endforeach()

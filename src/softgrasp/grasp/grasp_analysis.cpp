@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/mesh_readers.hpp"
-#include "softgrasp/fem/pad_fingertip.hpp"
+#include "softgrasp/fem/mesh/mesh_readers.hpp"
+#include "softgrasp/fem/fingertip/pad_fingertip.hpp"
 #include "softgrasp/object/mass_properties.hpp"
 
 namespace softgrasp::grasp {

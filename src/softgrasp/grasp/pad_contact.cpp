@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/newton_contact.hpp"
+#include "softgrasp/fem/contact/newton_contact.hpp"
 
 namespace softgrasp::grasp {
 namespace {

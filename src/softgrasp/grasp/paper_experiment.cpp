@@ -9,7 +9,7 @@
 
 #include "softgrasp/contact/contact.hpp"
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/newton_contact.hpp"
+#include "softgrasp/fem/contact/newton_contact.hpp"
 #include "softgrasp/hand/dlr_hand.hpp"
 #include "softgrasp/wrench/grasp_quality.hpp"
 

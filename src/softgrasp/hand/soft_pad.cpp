@@ -9,14 +9,14 @@
 #include <vector>
 
 #include "softgrasp/core/error.hpp"
-#include "softgrasp/fem/mesh_readers.hpp"
+#include "softgrasp/fem/mesh/mesh_readers.hpp"
 
 namespace softgrasp::hand {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The parametric pad's outer surface S(α, β) and its derivatives (fem/pad_fingertip.hpp).
+// The parametric pad's outer surface S(α, β) and its derivatives (fem/fingertip/pad_fingertip.hpp).
 struct Ellipsoid {
   double a, b, c;
   Vec3 point(double al, double be) const {

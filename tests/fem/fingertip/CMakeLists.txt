@@ -1,0 +1,1 @@
+softgrasp_add_test(test_fem_fingertip sphere_fingertip_test.cpp pad_fingertip_test.cpp)
