@@ -32,6 +32,9 @@ add_subdirectory(src/softgrasp)
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/softgrasp_io/CMakeLists.txt)
   add_subdirectory(src/softgrasp_io)
 endif()
+# The studies (contact study, thumb experiment, paper reproduction) as library calls, on top of
+# both: what the CLI commands and the Python module compute (src/softgrasp_studies/).
+add_subdirectory(src/softgrasp_studies)
 add_subdirectory(apps/softgrasp)
 option(SOFTGRASP_BUILD_PYTHON "Build the Python module (pybind11, /usr/bin/python3)" ON)
 if(SOFTGRASP_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)

@@ -10,7 +10,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPPHTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 find_package(Threads REQUIRED)
 target_link_libraries(softgrasp_cli
-  PUBLIC softgrasp softgrasp_io
+  PUBLIC softgrasp softgrasp_io softgrasp_studies
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt softgrasp_warnings
           PkgConfig::CPPHTTPLIB Threads::Threads)
 

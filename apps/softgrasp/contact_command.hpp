@@ -57,14 +57,4 @@ CLI::App* add_contact_subcommand(CLI::App& app, ContactArgs& args);
 /// @throws InvalidInput (exit 2) naming the option and value, before anything is written.
 int run_contact(const ContactArgs& args, std::ostream& out, std::ostream& err);
 
-/// Least-squares fit of y = c·x^p in log space (x, y > 0, at least 2 distinct x).
-struct PowerLawFit {
-  double coefficient = 0.0;   ///< c
-  double exponent = 0.0;      ///< p
-  double rms_residual = 0.0;  ///< √(mean (ln y − ln c − p ln x)²), dimensionless
-};
-
-/// @throws InvalidInput if fewer than 2 distinct x or a non-positive value.
-PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y);
-
 }  // namespace softgrasp::cli

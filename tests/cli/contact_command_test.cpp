@@ -529,19 +529,6 @@ TEST(CliContact, ElementAutoPicksAnpAboveNu045AndLinearTetsWarn) {
   EXPECT_GT(ja["contact_radius"].get<double>(), 1.02 * jt["contact_radius"].get<double>());
 }
 
-TEST(CliContactHelpers, PowerLawFitIsExactOnAPowerLaw) {
-  const std::vector<double> x = {0.5, 1.0, 2.0, 4.0};
-  std::vector<double> y;
-  for (double v : x) y.push_back(3e-3 * std::pow(v, 1.0 / 3.0));
-  const PowerLawFit fit = fit_power_law(x, y);
-  EXPECT_NEAR(fit.exponent, 1.0 / 3.0, 1e-12);
-  EXPECT_NEAR(fit.coefficient, 3e-3, 1e-15);
-  EXPECT_LT(fit.rms_residual, 1e-12);
-  EXPECT_THROW(fit_power_law({1.0, 1.0}, {1.0, 2.0}), InvalidInput);
-  EXPECT_THROW(fit_power_law({1.0, 2.0}, {1.0, 0.0}), InvalidInput);
-  EXPECT_THROW(fit_power_law({1.0}, {1.0}), InvalidInput);
-}
-
 TEST(CliContactHelpers, SvgPlotTicksAndPoints) {
   EXPECT_DOUBLE_EQ(nice_tick_step(1.0), 0.2);
   EXPECT_DOUBLE_EQ(nice_tick_step(7.0), 2.0);

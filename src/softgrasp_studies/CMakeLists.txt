@@ -1,0 +1,10 @@
+# softgrasp_studies: what the CLI commands compute, as library calls a user makes without the
+# CLI — the fingertip contact study (finger, material, rigid body, forces → samples, power-law
+# fits, limit surface, MuJoCo export), the human thumb experiment, the paper reproduction. It sits
+# on top of the core (softgrasp) and the file formats (softgrasp_io: a study may read a mesh or a
+# data file); the CLI (apps/) and the Python module call it, it calls neither. Headers:
+# include/softgrasp/studies/ (namespace softgrasp::studies), no third-party type but Eigen.
+add_library(softgrasp_studies power_law_fit.cpp)
+add_library(softgrasp::studies ALIAS softgrasp_studies)
+target_link_libraries(softgrasp_studies PUBLIC softgrasp softgrasp_io
+                      PRIVATE fmt::fmt softgrasp_warnings)
