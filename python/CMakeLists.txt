@@ -25,10 +25,13 @@ set(_doc_headers
   fem/contact/newton_contact.hpp fem/fingertip/pad_fingertip.hpp fem/contact/plane_contact.hpp
   fem/contact/rigid_surface.hpp fem/fingertip/sphere_fingertip.hpp fem/mesh/tet_mesh.hpp
   fem/contact/vtu_writer.hpp grasp/paper_experiment.hpp grasp/scene.hpp
-  grasp/contact_detection.hpp grasp/pad_contact.hpp grasp/grasp_analysis.hpp io/scene_file.hpp)
+  grasp/contact_detection.hpp grasp/pad_contact.hpp grasp/grasp_analysis.hpp io/scene_file.hpp
+  io/quality_file.hpp io/quality_report.hpp io/grasp_report.hpp io/view_document.hpp
+  fem/material/element_kind.hpp fem/friction/friction_coupled.hpp fem/mesh/gmsh_mesher.hpp
+  studies/contact_study.hpp studies/hertz_reference.hpp studies/mujoco_export.hpp
+  studies/power_law_fit.hpp studies/thumb_study.hpp io/human_fingerpad_file.hpp
+  fem/tissue/tissue_press.hpp fem/tissue/modulus_fit.hpp fem/tissue/thumb.hpp)
 list(TRANSFORM _doc_headers PREPEND ${PROJECT_SOURCE_DIR}/include/softgrasp/)
-list(APPEND _doc_headers ${PROJECT_SOURCE_DIR}/apps/softgrasp/quality_command.hpp
-     ${PROJECT_SOURCE_DIR}/apps/softgrasp/grasp_command.hpp)
 set(_doc_out ${CMAKE_CURRENT_BINARY_DIR}/generated/softgrasp_docstrings.hpp)
 add_custom_command(
   OUTPUT ${_doc_out}
@@ -41,16 +44,16 @@ add_custom_command(
 pybind11_add_module(_softgrasp MODULE NO_EXTRAS  # no LTO: the bindings are thin; keeps CI builds short
   src/module.cpp src/arrays.cpp src/bind_core.cpp src/bind_geometry.cpp src/bind_contact.cpp
   src/bind_wrench.cpp src/bind_fem.cpp src/bind_grasp.cpp src/bind_quality.cpp
-  src/bind_pipeline.cpp ${_doc_out})
+  src/bind_pipeline.cpp src/bind_studies.cpp src/bind_thumb.cpp src/bind_view.cpp ${_doc_out})
 target_include_directories(_softgrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(_softgrasp PRIVATE softgrasp softgrasp_cli nlohmann_json::nlohmann_json fmt::fmt
+target_link_libraries(_softgrasp PRIVATE softgrasp softgrasp_io softgrasp_studies nlohmann_json::nlohmann_json fmt::fmt
                       softgrasp_warnings)
 set(_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/softgrasp)
 set_target_properties(_softgrasp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg_dir})
 
 # The pure-Python part of the package, copied next to the extension.
-set(_py_files __init__.py fem.py grasp.py)
+set(_py_files __init__.py fem.py grasp.py studies.py)
 foreach(f ${_py_files})
   configure_file(softgrasp/${f} ${_pkg_dir}/${f} COPYONLY)
 endforeach()

@@ -1,7 +1,7 @@
 # The CLI sits on top of the library; parsing (JSON, command line) lives here, not in the core.
 add_library(softgrasp_cli STATIC cli.cpp contact_command.cpp grasp_command.cpp option_parsing.cpp
             quality_command.cpp reproduce_command.cpp reproduce_svg.cpp staged_files.cpp
-            svg_plot.cpp view_document.cpp export_scene_command.cpp view_command.cpp
+            svg_plot.cpp export_scene_command.cpp view_command.cpp
             serve_command.cpp web_bundle.cpp web_bundle_data.cpp
             thumb_command.cpp reproduce_human.cpp)
 target_include_directories(softgrasp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,9 +9,11 @@
 #include "cli.hpp"
 #include "contact_command.hpp"
 #include "grasp_command.hpp"
+#include "softgrasp/core/error.hpp"
+#include "softgrasp/grasp/grip_sweep.hpp"
 #include "softgrasp/io/scene_file.hpp"
+#include "softgrasp/io/view_document.hpp"
 #include "staged_files.hpp"
-#include "view_document.hpp"
 
 namespace softgrasp::cli {
 namespace {
@@ -39,16 +41,24 @@ CLI::App* add_export_scene_subcommand(CLI::App& app, ExportSceneArgs& args) {
 
 int run_export_scene(const ExportSceneArgs& args, std::ostream& out, std::ostream& err) {
   check_output_path("--out", args.out);
-  const grasp::Scene scene = args.scene.empty() ? builtin_view_scene()
+  const grasp::Scene scene = args.scene.empty() ? io::builtin_view_scene()
                                                 : io::read_scene_file(args.scene);
   std::vector<double> totals;
-  if (args.sweep != 0) totals = sweep_totals(scene.grip.total, args.sweep);
+  if (args.sweep != 0) {
+    // the option's own message first (the library's names its argument, "count")
+    if (args.sweep < 2 || args.sweep > grasp::kMaxGripSweepPoints) {
+      throw InvalidInput(fmt::format("--sweep: must be in [2, {}], got {}",
+                                     grasp::kMaxGripSweepPoints, args.sweep));
+    }
+    totals = grasp::grip_sweep_totals(scene.grip.total, args.sweep);
+  }
   grasp::AnalysisProgress progress = args.quiet ? nullptr : print_progress;
   const grasp::GraspAnalysis a = grasp::analyze_grasp(scene, progress, &err);
-  ViewSweep sweep;
-  if (!totals.empty()) sweep = compute_view_sweep(scene, a, totals, progress, &err);
-  const ViewSource source{args.scene.empty() ? "built-in" : args.scene, "export-scene"};
-  const nlohmann::json doc = make_view_document(scene, a, source, totals.empty() ? nullptr : &sweep);
+  grasp::GripSweep sweep;
+  if (!totals.empty()) sweep = grasp::compute_grip_sweep(scene, a, totals, progress, &err);
+  const io::ViewSource source{args.scene.empty() ? "built-in" : args.scene, "export-scene"};
+  const nlohmann::json doc =
+      io::make_view_document(scene, a, source, totals.empty() ? nullptr : &sweep);
   const std::string text = doc.dump() + "\n";
   StagedFiles files;
   files.write_text("--out", args.out, text);

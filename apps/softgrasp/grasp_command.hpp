@@ -7,9 +7,8 @@
 #include <iosfwd>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "softgrasp/grasp/grasp_analysis.hpp"
+#include "softgrasp/io/grasp_report.hpp"
 
 namespace CLI {
 class App;
@@ -26,8 +25,8 @@ struct GraspArgs {
 /// Registers the `grasp` subcommand on `app`.
 CLI::App* add_grasp_subcommand(CLI::App& app, GraspArgs& args);
 
-/// The --json report of an analysis (keys in docs/cli.md).
-nlohmann::json grasp_analysis_to_json(const grasp::Scene& scene, const grasp::GraspAnalysis& a);
+// The --json report is softgrasp_io's (io/grasp_report.hpp).
+using io::grasp_analysis_to_json;
 
 /// Reads the scene, runs the pipeline and prints the report. Returns 0, or 3 (after one line on
 /// `err`) when a FEM solve did not converge (the report is still printed, with the status).

@@ -5,23 +5,17 @@
 #include <iosfwd>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "softgrasp/io/quality_file.hpp"
+#include "softgrasp/io/quality_report.hpp"
 #include "softgrasp/wrench/grasp_quality.hpp"
 
 namespace softgrasp::cli {
 
-/// Reads the contacts file (schema in docs/cli.md). Throws InvalidInput naming file and field.
-Grasp read_grasp_file(const std::string& path);
-
-/// The contacts document already parsed (what read_grasp_file does after reading `path`);
-/// `file_label` stands for the file in messages ("<file_label>:/contacts/0/mu: ..."). The Python
-/// module's softgrasp.quality(dict) goes through here, so it cannot drift from the CLI.
-Grasp parse_grasp_json(const nlohmann::json& doc, const std::string& file_label);
-
-/// The --json report (keys documented in docs/cli.md).
-nlohmann::json quality_to_json(const GraspQuality& q, const Grasp& grasp,
-                               const QualityOptions& options);
+// The contacts file and the --json report are softgrasp_io's (io/quality_file.hpp,
+// io/quality_report.hpp); the command reads and writes through them.
+using io::parse_grasp_json;
+using io::quality_to_json;
+using io::read_grasp_file;
 
 /// The human-readable report.
 void print_quality_table(std::ostream& out, const GraspQuality& q, const Grasp& grasp,

@@ -25,6 +25,7 @@
 #include "reproduce_svg.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/grasp/paper_experiment.hpp"
+#include "softgrasp/studies/paper_reproduction.hpp"
 #include "svg_plot.hpp"
 #include "view_command.hpp"
 
@@ -39,9 +40,6 @@ using grasp::PaperExperimentResult;
 
 constexpr int kExitNotConverged = 3;
 constexpr int kMaxForces = 200;
-
-// Paper Table I (grasp quality, no normalisation stated), flat / intermediate / round.
-constexpr double kPaperTable1[] = {0.893, 0.828, 0.778};
 
 
 // The output directory, written through a temporary sibling "DIR.tmp-XXXXXX": every file is
@@ -110,9 +108,10 @@ std::string csv_opt(const std::optional<double>& v) {
   return v ? fmt::format("{:.10g}", *v) : std::string();
 }
 
+// The sweep forces, the paper's Table I and the trends are softgrasp_studies'
+// (studies/paper_reproduction.hpp); the command formats them.
 bool in_sweep(const PaperExperimentResult& r, double force) {
-  const auto& f = r.options.forces;
-  return std::find(f.begin(), f.end(), force) != f.end();
+  return studies::is_sweep_force(r, force);
 }
 
 json quality_json(const GraspQualityValues& q) {
@@ -263,30 +262,23 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
   bool table_affected = false;
   json table1 = json::array();
   std::string table1_csv = "location,normal_force,epsilon_l1,volume_l1,epsilon_linf,volume_linf,status\n";
-  std::optional<double> flat_l1;
-  for (const auto& loc : r.locations) {
-    const int k = loc.index_of(o.table_force);
-    const auto& p = loc.points[static_cast<std::size_t>(k)];
-    const auto& q = loc.qualities[static_cast<std::size_t>(k)].finite_area;
-    if (p.status != fem::SolveStatus::kConverged) table_affected = true;
-    if (loc.location == fem::PadLocation::kFlat) flat_l1 = q.epsilon_l1;
+  const std::vector<studies::Table1Row> table1_rows = studies::compute_table1(r);
+  for (const studies::Table1Row& row : table1_rows) {
+    const auto& q = row.quality;
+    if (row.status != fem::SolveStatus::kConverged) table_affected = true;
     json e = quality_json(q);
-    e["location"] = fem::to_string(loc.location);
-    e["normal_force"] = o.table_force;
+    e["location"] = fem::to_string(row.location);
+    e["normal_force"] = row.normal_force;
     e["model"] = "finite_area";
-    e["status"] = fem::to_string(p.status);
-    e["paper_value"] = kPaperTable1[static_cast<int>(loc.location)];
+    e["status"] = fem::to_string(row.status);
+    e["paper_value"] = row.paper_value;
+    e["epsilon_l1_ratio_to_flat"] = opt(row.epsilon_l1_ratio_to_flat);
+    e["paper_ratio_to_flat"] = row.paper_ratio_to_flat;
     table1.push_back(e);
-    table1_csv += fmt::format("{},{:g},{},{},{},{},{}\n", fem::to_string(loc.location),
-                              o.table_force, csv_opt(q.epsilon_l1), csv_opt(q.volume_l1),
+    table1_csv += fmt::format("{},{:g},{},{},{},{},{}\n", fem::to_string(row.location),
+                              row.normal_force, csv_opt(q.epsilon_l1), csv_opt(q.volume_l1),
                               csv_opt(q.epsilon_linf), csv_opt(q.volume_linf),
-                              fem::to_string(p.status));
-  }
-  for (auto& e : table1) {
-    e["epsilon_l1_ratio_to_flat"] = (flat_l1 && *flat_l1 > 0.0 && !e["epsilon_l1"].is_null())
-                                        ? json(e["epsilon_l1"].get<double>() / *flat_l1)
-                                        : json(nullptr);
-    e["paper_ratio_to_flat"] = e["paper_value"].get<double>() / kPaperTable1[0];
+                              fem::to_string(row.status));
   }
   j["table1"] = table1;
 
@@ -483,38 +475,24 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
     }
   }
   // trends
-  std::vector<std::optional<double>> t1;
-  for (const auto& e : table1) {
-    t1.push_back(e["epsilon_l1"].is_null() ? std::optional<double>()
-                                           : std::optional<double>(e["epsilon_l1"].get<double>()));
-  }
   md += "\n\n## Trends\n\n";
-  if (t1.size() == 3 && t1[0] && t1[1] && t1[2]) {
+  if (const auto t = studies::compute_table1_trend(table1_rows)) {
     md += fmt::format("* flat > intermediate > round (L1 epsilon at {:g} N): **{}** "
                       "({:.4g} / {:.4g} / {:.4g}).\n",
-                      o.table_force, (*t1[0] > *t1[1] && *t1[1] > *t1[2]) ? "yes" : "no", *t1[0],
-                      *t1[1], *t1[2]);
+                      o.table_force, t->decreasing ? "yes" : "no", t->first, t->second,
+                      t->third);
   }
   if (flat != nullptr) {
-    std::vector<std::pair<double, double>> curve;
-    for (std::size_t k = 0; k < flat->points.size(); ++k) {
-      const auto& q = flat->qualities[k].finite_area;
-      if (in_sweep(r, flat->points[k].normal_force) && q.epsilon_l1) {
-        curve.emplace_back(flat->points[k].normal_force, *q.epsilon_l1);
-      }
-    }
-    if (curve.size() >= 3) {
-      const std::size_t mid = curve.size() / 2;
-      const double first_half = curve[mid].second - curve.front().second;
-      const double second_half = curve.back().second - curve[mid].second;
+    if (const auto t = studies::compute_fig5_trend(r)) {
+      const auto& curve = t->curve;
       md += fmt::format(
           "* Fig. 5, flat, finite area L1: ε rises from {:.4g} at {:g} N to {:.4g} at {:g} N "
           "(**{}**); gain {:.4g} over {:g}–{:g} N vs {:.4g} over {:g}–{:g} N (levelling off: "
           "**{}**).\n",
           curve.front().second, curve.front().first, curve.back().second, curve.back().first,
-          curve.back().second > curve.front().second ? "rising" : "not rising", first_half,
-          curve.front().first, curve[mid].first, second_half, curve[mid].first,
-          curve.back().first, second_half < first_half ? "yes" : "no");
+          t->rising ? "rising" : "not rising", t->first_half_gain, curve.front().first,
+          curve[t->mid].first, t->second_half_gain, curve[t->mid].first, curve.back().first,
+          t->levelling_off ? "yes" : "no");
     }
     md += "* Rigid point contacts (PCWF): the same quality at every force (ε = 0: two opposing "
           "point contacts cannot resist torsion about the grasp axis, REFERENCES §2).\n";

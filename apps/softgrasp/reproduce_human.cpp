@@ -20,7 +20,7 @@ void add_human_thumb_section(nlohmann::json& report, std::string& md, const Repo
   std::string data_note;
   if (std::filesystem::exists(data_path)) {
     try {
-      data = read_human_fingerpad(data_path);
+      data = io::read_human_fingerpad(data_path);
     } catch (const InvalidInput& e) {
       data_note = e.what();
     }
@@ -30,8 +30,9 @@ void add_human_thumb_section(nlohmann::json& report, std::string& md, const Repo
   md += "\n## Human thumb (issue 7)\n\n";
   std::optional<ThumbExperiment> run;
   try {
-    run = run_thumb_experiment(0, {0.5, 1.0, 2.0, 5.0, 10.0}, 1e5, 0.49,
-                             fem::ElementKind::kAuto, data ? &*data : nullptr, true, err);
+    studies::ThumbStudyOptions options;  // level 0, E = 0.1 MPa, ν = 0.49, element auto
+    options.forces = {0.5, 1.0, 2.0, 5.0, 10.0};
+    run = studies::run_thumb_experiment(options, data ? &*data : nullptr, err);
   } catch (const InvalidInput& x) {
     // e.g. gmsh missing: the section says so instead of failing the report
     md += fmt::format("Not run: {}\n", x.what());

@@ -22,8 +22,9 @@
 
 #include "cli.hpp"
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/grasp/grip_sweep.hpp"
 #include "softgrasp/io/scene_file.hpp"
-#include "view_document.hpp"
+#include "softgrasp/io/view_document.hpp"
 #include "web_bundle.hpp"
 // last: <resolv.h> (through httplib.h) defines the macro _res, a parameter name inside Eigen
 #include <httplib.h>
@@ -32,6 +33,9 @@ namespace softgrasp::cli {
 namespace {
 
 using json = nlohmann::json;
+
+// Most grip totals in one POST /api/sweep (the library's limit).
+constexpr int kMaxSweepPoints = grasp::kMaxGripSweepPoints;
 
 // Set by SIGINT / SIGTERM (async-signal-safe: a plain store).
 volatile std::sig_atomic_t g_stop_requested = 0;
@@ -373,12 +377,12 @@ class ViewServer {
     const grasp::Scene& scene = *job.scene;
     try {
       const grasp::GraspAnalysis a = grasp::analyze_grasp(scene, on_progress, &context);
-      ViewSweep sweep;
+      grasp::GripSweep sweep;
       if (job.kind == Kind::kSweep) {
-        sweep = compute_view_sweep(scene, a, job.forces, on_progress, &context);
+        sweep = grasp::compute_grip_sweep(scene, a, job.forces, on_progress, &context);
       }
-      json doc = make_view_document(scene, a, {source_, "serve"},
-                                    job.kind == Kind::kSweep ? &sweep : nullptr);
+      json doc = io::make_view_document(scene, a, {source_, "serve"},
+                                        job.kind == Kind::kSweep ? &sweep : nullptr);
       std::lock_guard<std::mutex> lock(mutex_);
       doc["revision"] = ++revision_;
       doc["job"] = job.id;
@@ -511,7 +515,7 @@ CLI::App* add_serve_subcommand(CLI::App& app, ServeArgs& args) {
 }
 
 int run_serve(const ServeArgs& args, std::ostream& out, std::ostream& err) {
-  const grasp::Scene scene = args.scene.empty() ? builtin_view_scene()
+  const grasp::Scene scene = args.scene.empty() ? io::builtin_view_scene()
                                                 : io::read_scene_file(args.scene);
 
   // SIGINT and SIGTERM only raise a flag (any thread may take them: libraries such as OpenBLAS

@@ -30,130 +30,17 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kFitLow = 0.25;   // N: the contact-area goal range
-constexpr double kFitHigh = 5.0;   // N
-constexpr double kSkinLoadStep = 0.25;  // N per load step with a skin layer
-
-// ---- the human data file ---------------------------------------------------------------------
-
-[[noreturn]] void bad(const std::string& file, const std::string& pointer, const std::string& what) {
-  throw InvalidInput(fmt::format("{}:{}: {}", file, pointer, what));
-}
-
-const json& member(const std::string& file, const json& j, const std::string& pointer,
-                   const char* key) {
-  if (!j.is_object() || !j.contains(key)) bad(file, pointer, fmt::format("missing \"{}\"", key));
-  return j.at(key);
-}
-
-std::string text(const std::string& file, const json& j, const std::string& pointer,
-                 const char* key) {
-  const json& v = member(file, j, pointer, key);
-  if (!v.is_string() || v.get<std::string>().empty()) {
-    bad(file, pointer + "/" + key, fmt::format("must be a non-empty string, got {}", v.dump()));
-  }
-  return v.get<std::string>();
-}
-
-double positive(const std::string& file, const json& j, const std::string& pointer,
-                const char* key) {
-  const json& v = member(file, j, pointer, key);
-  if (!v.is_number() || !(v.get<double>() > 0.0) || !std::isfinite(v.get<double>())) {
-    bad(file, pointer + "/" + key, fmt::format("must be a finite number > 0, got {}", v.dump()));
-  }
-  return v.get<double>();
-}
-
-std::vector<HumanDataPoint> read_points(const std::string& file, const json& root,
-                                        const char* list, const char* value_key,
-                                        const std::map<std::string, std::string>& sources) {
-  const std::string base = std::string("/") + list;
-  const json& arr = member(file, root, "", list);
-  if (!arr.is_array()) bad(file, base, "must be an array");
-  std::vector<HumanDataPoint> points;
-  std::map<std::string, double> last_force;  // per series
-  for (std::size_t i = 0; i < arr.size(); ++i) {
-    const json& p = arr[i];
-    const std::string at = fmt::format("{}/{}", base, i);
-    HumanDataPoint q;
-    q.force = positive(file, p, at, "force");
-    q.value = positive(file, p, at, value_key);
-    q.source = text(file, p, at, "source");
-    if (sources.count(q.source) == 0) {
-      bad(file, at + "/source", fmt::format("\"{}\" is not a key of /sources", q.source));
-    }
-    q.where = text(file, p, at, "where");
-    q.finger = text(file, p, at, "finger");
-    const json& flat = member(file, p, at, "flat_plate");
-    if (!flat.is_boolean()) bad(file, at + "/flat_plate", "must be true or false, got " + flat.dump());
-    q.flat_plate = flat.get<bool>();
-    q.read = text(file, p, at, "read");
-    if (q.read != "table" && q.read != "text" && q.read.rfind("digitised from figure ", 0) != 0) {
-      bad(file, at + "/read",
-          fmt::format("must be \"table\", \"text\" or \"digitised from figure N\", got \"{}\"",
-                      q.read));
-    }
-    q.series = p.contains("series") ? text(file, p, at, "series") : q.source;
-    const auto it = last_force.find(q.series);
-    if (it != last_force.end() && !(q.force > it->second)) {
-      bad(file, at + "/force",
-          fmt::format("forces of series \"{}\" must increase, got {} after {}", q.series, q.force,
-                      it->second));
-    }
-    last_force[q.series] = q.force;
-    points.push_back(std::move(q));
-  }
-  return points;
-}
+using studies::kThumbFitHigh;
+using studies::kThumbFitLow;
 
 // ---- pictures --------------------------------------------------------------------------------
 
-// Segments where the plane s·(x − p0) = 0 cuts the triangles `faces` of positions `x`, in the
-// 2-D coordinates (t·(x − p0), −n·(x − p0)).
-using Segment = std::array<double, 4>;
-std::vector<Segment> slice(const PointMatrix& x, const fem::TriangleMatrix& faces,
-                           const std::vector<int>& which, const Vec3& p0, const Vec3& s,
-                           const Vec3& t, const Vec3& n) {
-  std::vector<Segment> out;
-  for (int f : which) {
-    std::vector<Vec3> cut;
-    for (int e = 0; e < 3; ++e) {
-      const Vec3 a = x.row(faces(f, e)).transpose();
-      const Vec3 b = x.row(faces(f, (e + 1) % 3)).transpose();
-      const double da = s.dot(a - p0);
-      const double db = s.dot(b - p0);
-      if ((da < 0.0) != (db < 0.0)) cut.push_back(a + (b - a) * (da / (da - db)));
-    }
-    if (cut.size() == 2) {
-      out.push_back({t.dot(cut[0] - p0), -n.dot(cut[0] - p0), t.dot(cut[1] - p0),
-                     -n.dot(cut[1] - p0)});
-    }
-  }
-  return out;
-}
-
 std::string cross_section_svg(const ThumbExperiment& e, std::size_t k) {
-  const fem::TetMesh& mesh = e.thumb.mesh;
-  const Vec3 n = e.thumb.pad_normal.normalized();
-  // the section across the segment: normal s = the segment axis (e_x) made orthogonal to n
-  Vec3 s = Vec3::UnitX() - Vec3::UnitX().dot(n) * n;
-  s.normalize();
-  const Vec3 t = n.cross(s);
-  const Vec3 p0 = e.thumb.pad_point;
-  const fem::PlaneContactResult& r = e.press.solutions[k];
-  const PointMatrix rest = mesh.nodes();
-  const PointMatrix deformed = rest + r.displacement;
-  std::vector<int> soft;
-  std::vector<int> bone;
-  const auto& faces = mesh.boundary_faces();
-  for (int f = 0; f < faces.rows(); ++f) {
-    const bool fixed = mesh.is_fixed(faces(f, 0)) && mesh.is_fixed(faces(f, 1)) &&
-                       mesh.is_fixed(faces(f, 2));
-    (fixed ? bone : soft).push_back(f);
-  }
-  const auto before = slice(rest, faces, soft, p0, s, t, n);
-  const auto after = slice(deformed, faces, soft, p0, s, t, n);
-  const auto inner = slice(rest, faces, bone, p0, s, t, n);
+  using Segment = studies::SectionSegment;
+  const studies::ThumbCrossSection section = studies::thumb_cross_section(e, k);
+  const auto& before = section.rest;
+  const auto& after = section.deformed;
+  const auto& inner = section.bone;
   double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
   for (const auto* set : {&before, &after, &inner}) {
     for (const Segment& g : *set) {
@@ -208,161 +95,7 @@ std::string cross_section_svg(const ThumbExperiment& e, std::size_t k) {
   return o.str();
 }
 
-// The converged point whose profile is drawn: the largest converged force ≤ 5 N, else the
-// largest converged one; npos if none.
-std::size_t profile_point(const fem::TissuePress& press) {
-  std::size_t best = std::string::npos;
-  for (std::size_t i = 0; i < press.points.size(); ++i) {
-    const auto& p = press.points[i];
-    if (p.status != fem::SolveStatus::kConverged || p.profile.ring_pressure.empty()) continue;
-    if (best == std::string::npos) {
-      best = i;
-      continue;
-    }
-    const double fb = press.points[best].force;
-    const bool in_b = fb <= kFitHigh;
-    const bool in_i = p.force <= kFitHigh;
-    if ((in_i && (!in_b || p.force > fb)) || (!in_i && !in_b && p.force > fb)) best = i;
-  }
-  return best;
-}
-
 }  // namespace
-
-HumanFingerpadData read_human_fingerpad(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InvalidInput(fmt::format("{}: cannot open the file", path));
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InvalidInput(fmt::format("{}: not valid JSON: {}", path, e.what()));
-  }
-  if (text(path, root, "", "format") != "softgrasp-human-fingerpad-1") {
-    bad(path, "/format", fmt::format("must be \"softgrasp-human-fingerpad-1\", got {}",
-                                     root.at("format").dump()));
-  }
-  const json& units = member(path, root, "", "units");
-  for (auto [key, unit] : {std::pair{"force", "N"}, std::pair{"area", "m^2"},
-                           std::pair{"displacement", "m"}}) {
-    if (text(path, units, "/units", key) != unit) {
-      bad(path, std::string("/units/") + key,
-          fmt::format("must be \"{}\" (SI), got {}", unit, units.at(key).dump()));
-    }
-  }
-  HumanFingerpadData d;
-  const json& sources = member(path, root, "", "sources");
-  if (!sources.is_object()) bad(path, "/sources", "must be an object");
-  for (const auto& [key, s] : sources.items()) {
-    const std::string at = "/sources/" + key;
-    const std::string authors = text(path, s, at, "authors");
-    const json& year = member(path, s, at, "year");
-    if (!year.is_number_integer()) bad(path, at + "/year", "must be an integer, got " + year.dump());
-    d.sources[key] = fmt::format("{} ({}), {}", authors, year.get<int>(),
-                                 text(path, s, at, "journal"));
-  }
-  d.contact_area = read_points(path, root, "contact_area", "area", d.sources);
-  d.force_displacement =
-      read_points(path, root, "force_displacement", "displacement", d.sources);
-  if (root.contains("not_found")) {
-    const json& nf = root.at("not_found");
-    if (!nf.is_array()) bad(path, "/not_found", "must be an array of strings");
-    for (std::size_t i = 0; i < nf.size(); ++i) {
-      if (!nf[i].is_string()) bad(path, fmt::format("/not_found/{}", i), "must be a string");
-      d.not_found.push_back(nf[i].get<std::string>());
-    }
-  }
-  return d;
-}
-
-ThumbExperiment run_thumb_experiment(int level, const std::vector<double>& forces,
-                                     double modulus, double nu, fem::ElementKind element,
-                                     const HumanFingerpadData* data, bool keep_solutions,
-                                     std::ostream* err, const std::optional<ThumbSkin>& skin) {
-  const auto t0 = std::chrono::steady_clock::now();
-  fem::ParametricThumbOptions to;
-  to.level = level;
-  if (skin) to.skin_thickness = skin->thickness;
-  ThumbExperiment e(fem::make_parametric_thumb(to));
-  e.skin = skin;
-  const int skin_tets = static_cast<int>(
-      std::count(e.thumb.tet_layer.begin(), e.thumb.tet_layer.end(), 1));
-  if (err != nullptr) {
-    fmt::print(*err, "thumb: level {}: {} nodes, {} tets, {} fixed (bone) nodes{}\n", level,
-               e.thumb.mesh.num_nodes(), e.thumb.mesh.num_tets(),
-               e.thumb.mesh.fixed_nodes().size(),
-               skin ? fmt::format(", {} skin tets", skin_tets) : std::string());
-  }
-  if (skin && skin_tets == 0) {
-    throw InvalidInput(fmt::format(
-        "--skin-thickness: {} m puts no tet of the level-{} thumb in the skin layer (no tet "
-        "centroid that close to the surface); use a larger thickness",
-        skin->thickness, level));
-  }
-  fem::TissuePressOptions base;
-  base.material = {modulus, nu};
-  base.element = element;
-  if (skin) {
-    base.skin = skin->material;
-    base.tet_layer = e.thumb.tet_layer;
-    // a stiff skin over soft tissue needs smaller load steps: at 0.5 N a 1 MPa skin over
-    // 0.1 MPa meets an indefinite neo-Hookean tangent (docs/fem.md "Tissue layers")
-    base.load_step_force = kSkinLoadStep;
-  }
-  // the fit: contact-area points in [0.25, 5] N
-  if (data != nullptr) {
-    e.fit_attempted = true;
-    for (const HumanDataPoint& p : data->contact_area) {
-      if (p.force >= kFitLow && p.force <= kFitHigh) {
-        e.fit_data.forces.push_back(p.force);
-        e.fit_data.areas.push_back(p.value);
-      }
-    }
-    if (e.fit_data.forces.empty()) {
-      e.fit_note = fmt::format(
-          "no fit: the data file has no contact-area point in [{}, {}] N ({} points in all)",
-          kFitLow, kFitHigh, data->contact_area.size());
-    } else {
-      int evaluation = 0;
-      auto model = [&](double E, const std::vector<double>& f) {
-        fem::TissuePressOptions o = base;
-        o.forces = f;
-        o.material.youngs_modulus = E;
-        std::vector<double> a;
-        for (const auto& p : fem::press_tissue(e.thumb.mesh, e.thumb.pad_point,
-                                               e.thumb.pad_normal, o).points) {
-          a.push_back(p.status == fem::SolveStatus::kConverged
-                          ? p.contact_area
-                          : std::numeric_limits<double>::quiet_NaN());
-        }
-        if (err != nullptr) fmt::print(*err, "thumb: fit evaluation {}: E = {:.4g} Pa\n", ++evaluation, E);
-        return a;
-      };
-      e.fit = fem::fit_modulus(model, e.fit_data);
-      e.fit_note = e.fit.message;
-      if (e.fit.status != fem::ModulusFitStatus::kModelFailed) {
-        base.material.youngs_modulus = e.fit.modulus;
-      }
-    }
-    if (err != nullptr) fmt::print(*err, "thumb: {}\n", e.fit_note);
-  }
-  base.forces = forces;
-  base.keep_solutions = keep_solutions;
-  if (err != nullptr) {
-    base.progress = [err, &base](std::size_t i, const fem::TissuePressPoint& p) {
-      fmt::print(*err,
-                 "thumb: {:>2}/{}: F = {:g} N: {} ({} it, residual {:.1e}), area {:.1f} mm², "
-                 "delta {:.3f} mm, {:.1f} s\n",
-                 i + 1, base.forces.size(), p.force, fem::to_string(p.status), p.iterations,
-                 p.residual, 1e6 * p.contact_area, 1e3 * p.approach, p.solve_seconds);
-    };
-  }
-  e.press = fem::press_tissue(e.thumb.mesh, e.thumb.pad_point, e.thumb.pad_normal, base);
-  base.progress = nullptr;
-  e.options = base;
-  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return e;
-}
 
 ThumbPictures render_thumb_pictures(const ThumbExperiment& e, const HumanFingerpadData* data) {
   ThumbPictures pic;
@@ -411,7 +144,7 @@ ThumbPictures render_thumb_pictures(const ThumbExperiment& e, const HumanFingerp
   LinePlot z{"Soft-finger e_z vs load (eq. 3)", "normal force (N)", "e_z (mm)", {}};
   if (!ez.x.empty()) z.series.push_back(ez);
   pic.e_z = plot(z);
-  const std::size_t k = profile_point(e.press);
+  const std::size_t k = studies::thumb_profile_point(e.press);
   if (k != std::string::npos) {
     const fem::PressureProfile& pr = e.press.points[k].profile;
     PlotSeries rings{"FEM ring-integrated pressure", {}, {}};
@@ -512,7 +245,7 @@ std::string thumb_summary_json(const ThumbExperiment& e, const HumanFingerpadDat
   }
   j["points"] = pts;
   if (e.fit_attempted) {
-    json f = {{"range", {kFitLow, kFitHigh}},
+    json f = {{"range", {kThumbFitLow, kThumbFitHigh}},
               {"points", e.fit_data.forces.size()},
               {"note", e.fit_note}};
     if (!e.fit_data.forces.empty()) {
@@ -618,9 +351,25 @@ int run_thumb(const ThumbArgs& a, std::ostream& out, std::ostream& err) {
     reject("--out", fmt::format("cannot create the folder \"{}\": {}", dir, ec.message()));
   }
 
-  const ThumbExperiment e = run_thumb_experiment(level, forces, modulus, nu, element,
-                                                 data ? &*data : nullptr, true,
-                                                 a.quiet ? nullptr : &err, skin);
+  ThumbStudyOptions options;
+  options.level = level;
+  options.forces = forces;
+  options.youngs_modulus = modulus;
+  options.poissons_ratio = nu;
+  options.element = element;
+  options.skin = skin;
+  options.keep_solutions = true;
+  const ThumbExperiment e = [&] {
+    try {
+      return run_thumb_experiment(options, data ? &*data : nullptr, a.quiet ? nullptr : &err);
+    } catch (const InvalidInput& x) {
+      // the study names its field (skin.thickness), the command its option
+      const std::string what = x.what();
+      const std::string field = "skin.thickness: ";
+      if (what.rfind(field, 0) == 0) reject("--skin-thickness", what.substr(field.size()));
+      throw;
+    }
+  }();
   const HumanFingerpadData* d = data ? &*data : nullptr;
   const ThumbPictures pic = render_thumb_pictures(e, d);
 

@@ -9,9 +9,9 @@
 #include "cli.hpp"
 #include "json_input.hpp"
 #include "softgrasp/hand/dlr_hand.hpp"
+#include "softgrasp/io/view_document.hpp"
 #include "softgrasp/object/primitives.hpp"
 #include "staged_files.hpp"
-#include "view_document.hpp"
 #include "web_bundle.hpp"
 
 namespace softgrasp::cli {
@@ -35,7 +35,7 @@ void write_static_page(const nlohmann::json& document, const std::string& option
 int run_view(const ViewArgs& args, std::ostream& out) {
   check_output_path("--html", args.html);
   const nlohmann::json doc = read_json_file(args.file);
-  validate_view_document(doc, args.file);
+  io::validate_view_document(doc, args.file);
   write_static_page(doc, "--html", args.html);
   fmt::print(out, "wrote {}{}\n", args.html,
              web_bundle_is_placeholder() ? " (placeholder viewer: web/dist was missing at build time)"
@@ -71,7 +71,7 @@ std::string paper_case_page(const grasp::PaperExperimentResult& r,
   scene.fem.max_iterations = o.max_iterations;
   scene.fem.load_steps = o.load_steps;
   const grasp::GraspAnalysis a = grasp::analyze_grasp(scene);
-  return static_page(make_view_document(scene, a, {"softgrasp reproduce", "reproduce"}));
+  return static_page(io::make_view_document(scene, a, {"softgrasp reproduce", "reproduce"}));
 }
 
 }  // namespace softgrasp::cli

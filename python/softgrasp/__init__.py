@@ -5,7 +5,8 @@ The C++ library from numpy, with the same names: contact models and their wrench
 ``compute_epsilon``, ``compute_volume``, ``compute_grasp_quality``), the FEM fingertip
 (``softgrasp.fem``: meshes, materials, contact solvers, force sweeps) and the paper's experiment
 (``softgrasp.grasp``), with scenes and the grasp pipeline (``softgrasp.grasp.read_scene_file``,
-``analyze_grasp``; ``softgrasp.grasp_scene`` gives the dict of ``softgrasp grasp --json``). SI units (m, N, Pa) throughout; arrays are float64, one point or wrench per
+``analyze_grasp``; ``softgrasp.grasp_scene`` gives the dict of ``softgrasp grasp --json``,
+``softgrasp.view_document`` the viewer's document of ``softgrasp export-scene``). SI units (m, N, Pa) throughout; arrays are float64, one point or wrench per
 row: (N, 3) points, (N, 6) wrenches [f; tau/rho].
 
 Errors: invalid input raises ``softgrasp.InvalidInput``, a ``ValueError`` with the C++ library's
@@ -20,9 +21,11 @@ from ._softgrasp import *  # noqa: F401,F403  (the C++ names, bound one to one)
 from ._softgrasp import InvalidInput  # noqa: F401  (explicit: not picked up by * otherwise)
 import importlib as _importlib
 
-# The package's fem.py / grasp.py (not the extension's submodule objects of the same names).
+# The package's fem.py / grasp.py / studies.py (not the extension's submodule objects of the
+# same names).
 fem = _importlib.import_module(".fem", __name__)
 grasp = _importlib.import_module(".grasp", __name__)
+studies = _importlib.import_module(".studies", __name__)
 
 __version__ = "0.1.0"
 
@@ -89,3 +92,30 @@ def grasp_scene(spec):
         text, path = _json.dumps(spec, default=_to_json, allow_nan=False), ""
     report = _softgrasp.grasp._grasp_json(text, path, "spec", _os.getcwd())
     return _json.loads(report)
+
+
+def view_document(spec=None, sweep=0):
+    """The view document of the browser viewer: the dict that ``softgrasp export-scene`` writes.
+
+    spec: a scene as for ``grasp_scene`` (the dict form of a scene file, or its path), or None
+    for the built-in scene (the DLR-style hand closing on a 50 mm cube, as ``export-scene``
+    without a scene file). sweep: 0, or re-evaluate the grasp at that many grip totals (2 to 20)
+    from 0.1 to 2.5 times the scene's, joints held (``export-scene --sweep``).
+
+    Returns the "softgrasp.view" version 1 document (docs/viewer.md; the CLI's own code computes
+    it): scene, object and hand (meshes, poses, DOFs) in the world frame, grip, contacts, pads
+    (FEM displacement and pressure), models (quality, worst wrench, GWS hulls), sweep (None
+    without one), warnings, complete, timing. Its "generator" names "python" instead of the
+    command and "scene.source" is the path, "spec" for a dict, or "built-in".
+
+    Raises InvalidInput (a ValueError) with the CLI's message for a bad scene, or for a sweep
+    count out of range. Releases the GIL while computing.
+    """
+    if spec is None:
+        text, path = "", ""
+    elif isinstance(spec, (str, bytes, _os.PathLike)):
+        text, path = "", _os.fsdecode(spec)
+    else:
+        text, path = _json.dumps(spec, default=_to_json, allow_nan=False), ""
+    document = _softgrasp.grasp._view_json(text, path, "spec", _os.getcwd(), int(sweep))
+    return _json.loads(document)

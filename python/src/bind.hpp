@@ -29,6 +29,13 @@ void bind_fem(py::module_& fem);
 void bind_grasp(py::module_& grasp);
 /// Scenes and the grasp pipeline, in the `grasp` submodule.
 void bind_pipeline(py::module_& grasp);
+/// The view document of the browser viewer (softgrasp.view_document), in the `grasp` submodule.
+void bind_view(py::module_& grasp);
+/// The library calls behind the CLI commands (the contact study), submodule `studies`.
+void bind_studies(py::module_& studies);
+/// The human thumb experiment and the human fingerpad data reader, in the `studies` submodule
+/// (called by bind_studies).
+void bind_thumb(py::module_& studies);
 
 /// "(5, 4)" for the array's shape.
 std::string shape_string(const py::array& a);

@@ -10,6 +10,9 @@
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/contact/force_sweep.hpp"
 #include "softgrasp/fem/friction/friction.hpp"
+#include "softgrasp/fem/friction/friction_coupled.hpp"
+#include "softgrasp/fem/material/element_kind.hpp"
+#include "softgrasp/fem/mesh/gmsh_mesher.hpp"
 #include "softgrasp/fem/contact/hertz.hpp"
 #include "softgrasp/fem/material/linear_elasticity.hpp"
 #include "softgrasp/fem/mesh/mesh_readers.hpp"
@@ -559,6 +562,83 @@ void bind_friction_hertz_vtu(py::module_& m) {
         py::arg("path"), py::arg("mesh"), Release(), v::write_vtu_2);
 }
 
+// The fem types a contact study (softgrasp.studies) takes and returns: the element kind, the
+// fixed plane of a surface finger, friction-coupled torsion, the limit-surface fit.
+void bind_study_types(py::module_& m) {
+  namespace e = doc::element_kind;
+  py::enum_<ElementKind>(m, "ElementKind", e::ElementKind)
+      .value("kAuto", ElementKind::kAuto, e::ElementKind_kAuto)
+      .value("kLinearTet", ElementKind::kLinearTet, e::ElementKind_kLinearTet)
+      .value("kAveragedNodalPressure", ElementKind::kAveragedNodalPressure,
+             e::ElementKind_kAveragedNodalPressure);
+  m.def("to_string", py::overload_cast<ElementKind>(&to_string), py::arg("kind"), e::to_string);
+  m.def("resolve_element_kind", &resolve_element_kind, py::arg("kind"), py::arg("poissons_ratio"),
+        e::resolve_element_kind);
+  m.def("locking_warning", &locking_warning, py::arg("kind"), py::arg("poissons_ratio"),
+        e::locking_warning);
+
+  namespace g = doc::gmsh_mesher;
+  py::class_<FixedPlane> fixed(m, "FixedPlane", g::FixedPlane);
+  fixed.def(py::init([](const DoubleArray& point, const DoubleArray& normal, double tolerance) {
+              return FixedPlane{to_vec3(point, "point"), to_vec3(normal, "normal"), tolerance};
+            }),
+            py::arg("point") = Vec3::Zero().eval(), py::arg("normal") = Vec3::UnitZ().eval(),
+            py::arg("tolerance") = 1e-9,
+            "point: a point of the mounting plane, shape (3,) (m); normal: out of the body, "
+            "shape (3,); tolerance (m).");
+  def_vec3(fixed, "point", &FixedPlane::point, "A point of the mounting plane (m).");
+  def_vec3(fixed, "normal", &FixedPlane::normal, g::FixedPlane_normal);
+  fixed.def_readwrite("tolerance", &FixedPlane::tolerance, g::FixedPlane_tolerance);
+
+  namespace c = doc::friction_coupled;
+  using C = FrictionCoupledResult;
+  py::class_<C>(m, "FrictionCoupledResult", c::FrictionCoupledResult)
+      .def_readonly("contact", &C::contact, c::FrictionCoupledResult_contact)
+      .def_readonly("center_of_rotation", &C::center_of_rotation,
+                    c::FrictionCoupledResult_center_of_rotation)
+      .def_readonly("force", &C::force, c::FrictionCoupledResult_force)
+      .def_readonly("torque", &C::torque, c::FrictionCoupledResult_torque)
+      .def_readonly("slip_direction", &C::slip_direction, c::FrictionCoupledResult_slip_direction)
+      .def_readonly("pressure_center_shift", &C::pressure_center_shift,
+                    c::FrictionCoupledResult_pressure_center_shift)
+      .def_readonly("sticking_node", &C::sticking_node, c::FrictionCoupledResult_sticking_node)
+      .def_readonly("center_residual", &C::center_residual,
+                    c::FrictionCoupledResult_center_residual)
+      .def_readonly("updates", &C::updates, c::FrictionCoupledResult_updates)
+      .def_readonly("slip_change", &C::slip_change, c::FrictionCoupledResult_slip_change)
+      .def_readonly("load_change", &C::load_change, c::FrictionCoupledResult_load_change)
+      .def_readonly("frictionless_max_torque", &C::frictionless_max_torque,
+                    c::FrictionCoupledResult_frictionless_max_torque)
+      .def_readonly("frictionless_contact_radius", &C::frictionless_contact_radius,
+                    "Frictionless contact radius at the same force (m).")
+      .def("converged", &C::converged, "True when contact.status is kConverged.");
+
+  namespace f = doc::friction;
+  using E = LimitSurfaceEllipsoid;
+  py::class_<E>(m, "LimitSurfaceEllipsoid", f::LimitSurfaceEllipsoid)
+      .def_readonly("shape", &E::shape, f::LimitSurfaceEllipsoid_shape)
+      .def_readonly("force_scale", &E::force_scale, f::LimitSurfaceEllipsoid_force_scale)
+      .def_readonly("torque_scale", &E::torque_scale, f::LimitSurfaceEllipsoid_torque_scale)
+      .def_readonly("positive_definite", &E::positive_definite,
+                    f::LimitSurfaceEllipsoid_positive_definite)
+      .def_readonly("rms_residual", &E::rms_residual, f::LimitSurfaceEllipsoid_rms_residual)
+      .def_readonly("max_residual", &E::max_residual, "Largest |radial residual| of the samples.")
+      .def_readonly("torque_at_zero_force", &E::torque_at_zero_force,
+                    f::LimitSurfaceEllipsoid_torque_at_zero_force)
+      .def_readonly("max_torque", &E::max_torque, f::LimitSurfaceEllipsoid_max_torque)
+      .def_readonly("force_at_max_torque", &E::force_at_max_torque,
+                    f::LimitSurfaceEllipsoid_force_at_max_torque);
+  m.def("fit_limit_surface", &fit_limit_surface, py::arg("samples"), f::fit_limit_surface);
+  using T = PureTorsion;
+  py::class_<T>(m, "PureTorsion", f::PureTorsion)
+      .def_readonly("center_of_rotation", &T::center_of_rotation,
+                    f::PureTorsion_center_of_rotation)
+      .def_readonly("torque", &T::torque, f::PureTorsion_torque)
+      .def_readonly("force_residual", &T::force_residual, f::PureTorsion_force_residual)
+      .def_readonly("iterations", &T::iterations, "Newton iterations.")
+      .def_readonly("converged", &T::converged, f::PureTorsion_converged);
+}
+
 }  // namespace
 
 void bind_fem(py::module_& m) {
@@ -570,6 +650,7 @@ void bind_fem(py::module_& m) {
   bind_solvers(m);
   bind_sweeps(m);
   bind_friction_hertz_vtu(m);
+  bind_study_types(m);
 }
 
 }  // namespace softgrasp::python

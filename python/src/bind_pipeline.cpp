@@ -1,7 +1,7 @@
 // Scenes and the grasp pipeline (submodule softgrasp.grasp): scene files → Scene, analyze_grasp
 // (releases the GIL) → GraspAnalysis, read-only. softgrasp.grasp_scene() goes through
-// _grasp_json, the CLI's own `grasp --json` code (apps/softgrasp/grasp_command), so the Python
-// dict and `softgrasp grasp --json` cannot drift apart.
+// _grasp_json, the `grasp --json` document that the CLI uses too (softgrasp_io:
+// io/grasp_report.hpp), so the Python dict and `softgrasp grasp --json` cannot drift apart.
 
 #include <filesystem>
 #include <optional>
@@ -11,8 +11,8 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bind.hpp"
-#include "grasp_command.hpp"
 #include "softgrasp/grasp/grasp_analysis.hpp"
+#include "softgrasp/io/grasp_report.hpp"
 #include "softgrasp/io/scene_file.hpp"
 
 namespace softgrasp::python {
@@ -34,7 +34,7 @@ std::string grasp_json(const std::string& spec_json, const std::filesystem::path
   const Scene scene =
       spec_json.empty() ? io::read_scene_file(path) : io::parse_scene(spec_json, label, base_dir);
   const GraspAnalysis analysis = analyze_grasp(scene);
-  return cli::grasp_analysis_to_json(scene, analysis).dump();
+  return io::grasp_analysis_to_json(scene, analysis).dump();
 }
 
 void bind_scene(py::module_& m) {
@@ -214,7 +214,7 @@ void bind_analysis(py::module_& m) {
        "\nprogress: optional callable(line: str), called after each stage. Releases the GIL.")
           .c_str());
 
-  namespace g = doc::grasp_command;
+  namespace g = doc::grasp_report;
   m.def("_grasp_json", &grasp_json, py::arg("spec_json"), py::arg("path"), py::arg("label"),
         py::arg("base_dir"),
         (std::string(g::grasp_analysis_to_json) +

@@ -1,12 +1,14 @@
-// softgrasp.quality(spec): the CLI's own `quality --json` code (apps/softgrasp/quality_command),
-// so the Python dict and `softgrasp quality --json` cannot drift apart.
+// softgrasp.quality(spec): the contacts reader and the `quality --json` document that the CLI
+// uses too (softgrasp_io: io/quality_file.hpp, io/quality_report.hpp), so the Python dict and
+// `softgrasp quality --json` cannot drift apart.
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "bind.hpp"
-#include "quality_command.hpp"
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/io/quality_file.hpp"
+#include "softgrasp/io/quality_report.hpp"
 
 namespace softgrasp::python {
 namespace {
@@ -54,20 +56,21 @@ std::string quality_json(const std::string& spec_json, const std::string& path,
       quality_options(cone_edges, ellipsoid_points, pattern, linearization, max_hull_points);
   py::gil_scoped_release release;
   const Grasp grasp = spec_json.empty()
-                          ? cli::read_grasp_file(path)
-                          : cli::parse_grasp_json(nlohmann::json::parse(spec_json), label);
+                          ? io::read_grasp_file(path)
+                          : io::parse_grasp_json(nlohmann::json::parse(spec_json), label);
   const GraspQuality q = compute_grasp_quality(grasp, options);
-  return cli::quality_to_json(q, grasp, options).dump();
+  return io::quality_to_json(q, grasp, options).dump();
 }
 
 }  // namespace
 
 void bind_quality(py::module_& m) {
-  namespace d = doc::quality_command;
+  namespace f = doc::quality_file;
+  namespace r = doc::quality_report;
   m.def("_quality_json", &quality_json, py::arg("spec_json"), py::arg("path"), py::arg("label"),
         py::arg("cone_edges"), py::arg("ellipsoid_points"), py::arg("ellipsoid_pattern"),
         py::arg("linearization"), py::arg("max_hull_points"),
-        (std::string(d::parse_grasp_json) + "\n\n" + d::quality_to_json +
+        (std::string(f::parse_grasp_json) + "\n\n" + r::quality_to_json +
          "\n\nInternal: softgrasp.quality() is the public entry point.")
             .c_str());
 }

@@ -16,4 +16,8 @@ PYBIND11_MODULE(_softgrasp, m) {
   pybind11::module_ grasp = m.def_submodule("grasp", softgrasp::python::doc::paper_experiment::file_);
   sp::bind_grasp(grasp);
   sp::bind_pipeline(grasp);
+  sp::bind_view(grasp);
+  pybind11::module_ studies =
+      m.def_submodule("studies", softgrasp::python::doc::contact_study::file_);
+  sp::bind_studies(studies);
 }

@@ -7,7 +7,7 @@ target_link_libraries(softgrasp_io PUBLIC softgrasp nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt softgrasp_warnings)
 
 # Each format family lists its own sources and dependencies.
-foreach(part mesh robot scene)
+foreach(part mesh robot scene json view)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,6 +1,6 @@
-# The browser viewer's C++ side (issue 5): view documents, `export-scene`, `view --html`, and the
-# HTTP API of `softgrasp serve` against the real executable.
-softgrasp_add_test(test_viewer view_document_test.cpp)
+# The browser viewer's commands (issue 5; the view document itself: tests/io/): `export-scene`,
+# `view --html`, and the HTTP API of `softgrasp serve` against the real executable.
+softgrasp_add_test(test_viewer view_cli_test.cpp)
 target_link_libraries(test_viewer PRIVATE softgrasp_cli)
 softgrasp_add_test(test_viewer_api serve_api_test.cpp)
 target_link_libraries(test_viewer_api PRIVATE PkgConfig::CPPHTTPLIB nlohmann_json::nlohmann_json)

@@ -1,2 +1,2 @@
-target_sources(softgrasp PRIVATE contact_detection.cpp grasp_analysis.cpp human_pinch.cpp
-               pad_contact.cpp paper_experiment.cpp scene.cpp)
+target_sources(softgrasp PRIVATE contact_detection.cpp grasp_analysis.cpp grip_sweep.cpp
+               human_pinch.cpp pad_contact.cpp paper_experiment.cpp scene.cpp)

@@ -1,4 +1,4 @@
-#include "view_document.hpp"
+#include "softgrasp/io/view_document.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,16 +8,16 @@
 
 #include <fmt/format.h>
 
-#include "json_input.hpp"
 #include "softgrasp/contact/contact_frame.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/hand/soft_pad.hpp"
+#include "softgrasp/io/json_fields.hpp"
 #include "softgrasp/io/scene_file.hpp"
 #include "softgrasp/wrench/convex_hull.hpp"
 #include "softgrasp/wrench/grasp_quality.hpp"
 #include "softgrasp/wrench/grasp_wrench_space.hpp"
 
-namespace softgrasp::cli {
+namespace softgrasp::io {
 namespace {
 
 using json = nlohmann::json;
@@ -266,7 +266,7 @@ void fem_pad_json(json& pj, const grasp::SoftContactSolve& f, const Eigen::Isome
   pj["max_pressure"] = max_pressure;
 }
 
-json sweep_json(const ViewSweep& sweep) {
+json sweep_json(const grasp::GripSweep& sweep) {
   json forces = json::array();
   json torques = json::array();
   json ez = json::array();
@@ -302,47 +302,8 @@ json sweep_json(const ViewSweep& sweep) {
 
 }  // namespace
 
-std::vector<double> sweep_totals(double total, int count) {
-  if (count < 2 || count > kMaxSweepPoints) {
-    throw InvalidInput(fmt::format("--sweep: must be in [2, {}], got {}", kMaxSweepPoints, count));
-  }
-  if (!(std::isfinite(total) && total > 0.0)) {
-    throw InvalidInput(fmt::format("sweep: grip total must be > 0 and finite (N), got {}", total));
-  }
-  std::vector<double> totals;
-  for (int k = 0; k < count; ++k) {
-    totals.push_back(total * (0.1 + 2.4 * k / static_cast<double>(count - 1)));
-  }
-  return totals;
-}
-
-ViewSweep compute_view_sweep(const grasp::Scene& scene, const grasp::GraspAnalysis& analysis,
-                             const std::vector<double>& totals, grasp::AnalysisProgress progress,
-                             void* progress_context) {
-  grasp::Scene s = scene;
-  s.joints.dof_values = analysis.detection.dof_values;
-  s.joints.close_until_contact = false;
-  s.compute_volumes = false;
-  double per_link_sum = 0.0;
-  for (const auto& [link, f] : scene.grip.per_link) per_link_sum += f;
-  ViewSweep sweep;
-  for (double total : totals) {
-    if (!(std::isfinite(total) && total > 0.0)) {
-      throw InvalidInput(fmt::format("sweep: force must be > 0 and finite (N), got {}", total));
-    }
-    s.grip.total = total;
-    for (auto& [link, f] : s.grip.per_link) {
-      f = scene.grip.per_link.at(link) * total / per_link_sum;
-    }
-    if (progress != nullptr) progress(progress_context, fmt::format("sweep: grip {:g} N", total));
-    sweep.totals.push_back(total);
-    sweep.analyses.push_back(grasp::analyze_grasp(s, progress, progress_context));
-  }
-  return sweep;
-}
-
 json make_view_document(const grasp::Scene& scene, const grasp::GraspAnalysis& a,
-                        const ViewSource& source, const ViewSweep* sweep) {
+                        const ViewSource& source, const grasp::GripSweep* sweep) {
   const Eigen::Isometry3d& X_WO = scene.object_pose;
   const Eigen::Matrix3d R = X_WO.linear();
   json doc;
@@ -495,7 +456,7 @@ grasp::Scene builtin_view_scene() {
   "quality": {"volumes": false},
   "allow_missing_contacts": true
 })";
-  return io::parse_scene(kScene, "built-in scene", ".");
+  return parse_scene(kScene, "built-in scene", ".");
 }
 
-}  // namespace softgrasp::cli
+}  // namespace softgrasp::io
