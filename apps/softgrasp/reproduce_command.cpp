@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "staged_files.hpp"
 #include "reproduce_svg.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/grasp/paper_experiment.hpp"
@@ -44,7 +45,8 @@ constexpr int kMaxForces = 200;
 
 // The output directory, written through a temporary sibling "DIR.tmp-XXXXXX": every file is
 // written there first and renamed into DIR once all of them are complete; the temporary is
-// removed on every path.
+// removed on every path, and so are DIR's missing parents (created for it) when nothing was
+// committed.
 class StagedDirectory {
  public:
   explicit StagedDirectory(const std::string& out) : target_(out) {
@@ -53,17 +55,16 @@ class StagedDirectory {
     if (fs::exists(target_, ec) && !fs::is_directory(target_, ec)) {
       reject("--out", fmt::format("cannot write \"{}\": exists and is not a directory", out));
     }
+    created_ = create_parent_directories("--out", out);
     fs::path parent = target_.parent_path();
     if (parent.empty()) parent = ".";
-    if (!fs::is_directory(parent, ec)) {
-      reject("--out", fmt::format("cannot write \"{}\": parent directory \"{}\" does not exist",
-                                  out, parent.string()));
-    }
     std::string tmpl = (parent / (target_.filename().string() + ".tmp-XXXXXX")).string();
     std::vector<char> buffer(tmpl.begin(), tmpl.end());
     buffer.push_back('\0');
     if (::mkdtemp(buffer.data()) == nullptr) {
-      reject("--out", fmt::format("cannot write \"{}\": {}", out, std::strerror(errno)));
+      const std::string why = std::strerror(errno);
+      remove_created_directories(created_);
+      reject("--out", fmt::format("cannot write \"{}\": {}", out, why));
     }
     staging_ = buffer.data();
   }
@@ -72,6 +73,7 @@ class StagedDirectory {
   ~StagedDirectory() {
     std::error_code ec;
     fs::remove_all(staging_, ec);
+    if (!committed_) remove_created_directories(created_);
   }
 
   void write(const std::string& name, const std::string& text) {
@@ -94,12 +96,15 @@ class StagedDirectory {
                                     ec.message()));
       }
     }
+    committed_ = true;
   }
 
  private:
   fs::path target_;
   fs::path staging_;
   std::vector<std::string> names_;
+  std::vector<std::string> created_;  // DIR's parents created for it
+  bool committed_ = false;
 };
 
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }

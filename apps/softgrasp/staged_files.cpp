@@ -19,10 +19,46 @@ void check_output_path(const std::string& option, const std::string& path) {
   if (fs::is_directory(p, ec)) {
     throw InvalidInput(fmt::format("{}: cannot write \"{}\": it is a directory", option, path));
   }
-  const fs::path parent = p.parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    throw InvalidInput(fmt::format("{}: cannot write \"{}\": no such directory \"{}\"", option,
-                                   path, parent.string()));
+  // the nearest existing ancestor must be a directory; the missing ones are created on writing
+  for (fs::path a = p.parent_path(); !a.empty(); a = a.parent_path()) {
+    if (fs::exists(a, ec)) {
+      if (!fs::is_directory(a, ec)) {
+        throw InvalidInput(fmt::format("{}: cannot write \"{}\": \"{}\" is not a directory",
+                                       option, path, a.string()));
+      }
+      break;
+    }
+    if (a == a.root_path()) break;
+  }
+}
+
+std::vector<std::string> create_parent_directories(const std::string& option,
+                                                   const std::string& path) {
+  check_output_path(option, path);
+  std::vector<std::string> missing;  // innermost first
+  std::error_code ec;
+  for (fs::path a = fs::path(path).parent_path(); !a.empty() && !fs::exists(a, ec);
+       a = a.parent_path()) {
+    missing.push_back(a.string());
+    if (a == a.root_path()) break;
+  }
+  std::vector<std::string> created;
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (!fs::create_directory(*it, ec) && ec) {
+      remove_created_directories(created);
+      throw InvalidInput(fmt::format("{}: cannot write \"{}\": cannot create directory \"{}\": "
+                                     "{}",
+                                     option, path, *it, ec.message()));
+    }
+    created.push_back(*it);
+  }
+  return created;
+}
+
+void remove_created_directories(const std::vector<std::string>& created) {
+  for (auto it = created.rbegin(); it != created.rend(); ++it) {
+    std::error_code ec;
+    if (fs::is_empty(*it, ec) && !ec) fs::remove(*it, ec);
   }
 }
 
@@ -33,10 +69,11 @@ StagedFiles::~StagedFiles() {
     std::error_code ec;
     fs::remove(e.temporary, ec);
   }
+  remove_created_directories(created_);
 }
 
 std::string StagedFiles::stage(const std::string& option, const std::string& path) {
-  check_output_path(option, path);
+  for (std::string& d : create_parent_directories(option, path)) created_.push_back(std::move(d));
   entries_.push_back({option, path, path + ".partial"});
   return entries_.back().temporary;
 }

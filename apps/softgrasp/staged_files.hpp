@@ -2,7 +2,8 @@
 /// @file
 /// Output files written all-or-nothing: each file is written to "<path>.partial" and renamed onto
 /// its path only once every file has been written, so an error never leaves a half-written or a
-/// partial set of outputs behind (docs/cli.md).
+/// partial set of outputs behind (docs/cli.md). Missing parent directories are created, and
+/// removed again when the outputs are not committed.
 
 #include <string>
 #include <vector>
@@ -10,9 +11,19 @@
 namespace softgrasp::cli {
 
 /// Checks, before any expensive work, that `path` can be created: not empty, not a directory,
-/// and its parent directory exists.
+/// and its nearest existing ancestor is a directory (the missing ones are created on writing).
 /// @throws InvalidInput "<option>: cannot write \"<path>\": <why>".
 void check_output_path(const std::string& option, const std::string& path);
+
+/// Creates the missing parent directories of `path` and returns them, outermost first (so that
+/// remove_created_directories can take them back after a failure).
+/// @throws InvalidInput "<option>: cannot write \"<path>\": <why>" (a file in the way, no
+///   permission).
+std::vector<std::string> create_parent_directories(const std::string& option,
+                                                   const std::string& path);
+
+/// Removes, innermost first, those of `created` that are still empty; never throws.
+void remove_created_directories(const std::vector<std::string>& created);
 
 /// A set of output files committed together. Files staged but not committed (an exception, an
 /// early return) are removed by the destructor.
@@ -37,6 +48,7 @@ class StagedFiles {
     std::string temporary;
   };
   std::vector<Entry> entries_;
+  std::vector<std::string> created_;  // parent directories this set created
   bool committed_ = false;
 };
 

@@ -1,4 +1,4 @@
-softgrasp_add_test(test_cli quality_command_test.cpp contact_command_test.cpp
+softgrasp_add_test(test_cli quality_command_test.cpp contact_command_test.cpp staged_files_test.cpp
                    reproduce_command_test.cpp graspit_scene_test.cpp)
 target_link_libraries(test_cli PRIVATE softgrasp_cli)
 # The real executable, end to end.
@@ -47,3 +47,10 @@ target_link_libraries(test_cli_thumb PRIVATE softgrasp_cli)
 # `softgrasp thumb --skin-modulus/--skin-nu/--skin-thickness`: tissue layers end to end (issue 7).
 softgrasp_add_test(test_cli_thumb_layers thumb_layers_test.cpp)
 target_link_libraries(test_cli_thumb_layers PRIVATE softgrasp_cli)
+# The README's main job exactly as scripts/run.sh runs it, from a fresh empty working directory
+# (a fresh clone has no out/; issue 16): exit 0, the report and figures written.
+find_program(SOFTGRASP_MAIN_JOB_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME cli.main_job
+         COMMAND ${SOFTGRASP_MAIN_JOB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/main_job_test.py
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:softgrasp_app>)
+set_tests_properties(cli.main_job PROPERTIES TIMEOUT 900)

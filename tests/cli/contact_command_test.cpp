@@ -413,10 +413,12 @@ INSTANTIATE_TEST_SUITE_P(
         Rejection{"mujoco_outside", {"--forces", "0.1:0.2:2", "--mujoco-force", "0.5"},
                   "--mujoco-force: must lie within the solved forces [0.1, 0.2] (N), got 0.5"},
         Rejection{"plot_not_svg", {"--plot", "fig3.png"}, "--plot: must name an .svg file, got \"fig3.png\""},
-        Rejection{"csv_missing_dir", {"--csv", "/nonexistent/dir/out.csv"},
-                  "--csv: cannot write \"/nonexistent/dir/out.csv\": no such directory"},
-        Rejection{"vtu_missing_dir", {"--vtu", "/nonexistent/dir/out.vtu"},
-                  "--vtu: cannot write \"/nonexistent/dir/out.vtu\""},
+        // missing parent directories are created; a file in their place is refused
+        Rejection{"csv_file_in_the_way", {"--csv", "/dev/null/dir/out.csv"},
+                  "--csv: cannot write \"/dev/null/dir/out.csv\": \"/dev/null\" is not a "
+                  "directory"},
+        Rejection{"vtu_file_in_the_way", {"--vtu", "/dev/null/dir/out.vtu"},
+                  "--vtu: cannot write \"/dev/null/dir/out.vtu\""},
         Rejection{"max_iterations_zero", {"--max-iterations", "0"},
                   "--max-iterations: must be an integer in [1, 100000], got \"0\""},
         Rejection{"smoothing_without_method", {"--smoothing", "1e-4"},

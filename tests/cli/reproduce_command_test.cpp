@@ -48,7 +48,9 @@ bool no_staging_left(const fs::path& dir) {
 }
 
 TEST(CliReproduce, WritesTheReportAndEveryFile) {
-  const fs::path dir = fresh_dir("coarse");
+  // DIR's parent is missing too (a fresh clone has no out/ for out/reproduce): both are created
+  const fs::path dir = fresh_dir("coarse") / "reproduce";
+  ASSERT_FALSE(fs::exists(dir.parent_path()));
   const CliRun r = run_cli({"reproduce", "--out", dir.string(), "--forces", "1:9:3", "--force",
                          "5", "--resolution", "2"});
   ASSERT_EQ(r.status, 0) << r.err;
@@ -116,7 +118,9 @@ TEST(CliReproduce, RejectsBadOptionsWithOneLine) {
   expect_invalid({"reproduce", "--out", out, "--mu", "-1"}, "--mu");
   expect_invalid({"reproduce", "--out", out, "--material", "steel"}, "--material");
   expect_invalid({"reproduce", "--out", out, "--resolution", "0"}, "--resolution");
-  expect_invalid({"reproduce", "--out", "/nonexistent-softgrasp-dir/sub/out"}, "--out");
+  // a file where a parent directory would go
+  expect_invalid({"reproduce", "--out", "/dev/null/sub/out"},
+                 "--out: cannot write \"/dev/null/sub/out\": \"/dev/null\" is not a directory");
   expect_invalid({"reproduce"}, "--out");
   EXPECT_FALSE(fs::exists(dir));
 }

@@ -190,8 +190,11 @@ TEST(ViewCli, ViewRejectsWhatIsNotAViewDocument) {
   write_text(bad, doc.dump());
   expect_rejected({"view", bad, "--html", html}, bad + ":/contacts: must be an array");
 
-  // an unwritable output, checked before reading anything
-  expect_rejected({"view", bad, "--html", temp_path("no_dir/x.html")}, "--html: cannot write");
+  // an unwritable output (a file where its directory must go; a missing directory is created),
+  // checked before reading anything
+  write_text(temp_path("plain_file"), "x");
+  expect_rejected({"view", bad, "--html", temp_path("plain_file/x.html")},
+                  "--html: cannot write");
   EXPECT_FALSE(fs::exists(html));
 }
 
@@ -200,7 +203,9 @@ TEST(ViewCli, ExportSceneRejectsBadArguments) {
   fs::remove(out);
   expect_rejected({"export-scene", "--out", out, "--sweep", "1"}, "--sweep: must be in [2, 20]");
   expect_rejected({"export-scene", "--out", out, "--sweep", "21"}, "--sweep: must be in [2, 20]");
-  expect_rejected({"export-scene", "--out", temp_path("no_dir/x.json")}, "--out: cannot write");
+  write_text(temp_path("plain_file"), "x");
+  expect_rejected({"export-scene", "--out", temp_path("plain_file/x.json")},
+                  "--out: cannot write");
   const std::string missing = temp_path("no_such_scene.json");
   fs::remove(missing);
   expect_rejected({"export-scene", missing, "--out", out}, "no_such_scene.json");
