@@ -330,15 +330,21 @@ ContactRequest parse_request(const ContactArgs& a) {
 // A study input error as the CLI's one-line message: the request field becomes its option (the
 // only place that knows both names); the --surface messages quote the option's text.
 [[noreturn]] void reject_study_input(const studies::StudyInputError& e, const ContactRequest& r) {
-  const std::string& field = e.field();
-  if (field == "finger.file") reject("--finger", e.detail());
-  if (field == "finger.core_file") reject("--core", e.detail());
-  if (field == "finger.fixed_plane") reject("--fixed-plane", e.detail());
-  if (field == "resolution") reject("--resolution", e.detail());
-  if (field == "rigid_body.axis") {
+  static const std::pair<const char*, const char*> kOptions[] = {
+      {"finger.file", "--finger"},       {"finger.core_file", "--core"},
+      {"finger.fixed_plane", "--fixed-plane"}, {"finger.radius", "--radius"},
+      {"finger.plane_normal", "--plane-normal"}, {"resolution", "--resolution"},
+      {"forces", "--forces"},            {"approach", "--approach"},
+      {"mu", "--mu"},                    {"mujoco_force", "--mujoco-force"},
+      {"max_iterations", "--max-iterations"}, {"load_steps", "--load-steps"},
+      {"smoothing", "--smoothing"}};
+  if (e.field() == "rigid_body.axis") {
     reject("--surface", fmt::format("{}, got \"{}\"", e.detail(), r.surface_text));
   }
-  throw e;  // a field parse_request already checks: the library's own message
+  for (const auto& [field, option] : kOptions) {
+    if (e.field() == field) reject(option, e.detail());
+  }
+  throw e;  // no option of its own (e.g. material): the library's message
 }
 
 // ---- the report -------------------------------------------------------------------------------
@@ -631,26 +637,17 @@ void print_table(std::ostream& out, const ContactStudy& study, const ContactRequ
 }
 
 // The non-convergence line of the study's failure (exit 3), with the CLI's advice.
+// The library's failure message and the CLI's advice on what to change.
 std::string not_converged_message(const ContactStudy& study, const ContactRequest& r) {
   const studies::ContactStudyFailure& f = *study.failure;
-  if (study.status == studies::ContactStudyStatus::kCoupledFrictionNotConverged) {
-    return fmt::format(
-        "softgrasp: contact: friction-coupled torsion did not converge at F = {:g} N: status {}, "
-        "{} updates, slip change {:.3g}, residual {:.3g}\n",
-        f.force, fem::to_string(f.solve_status), f.updates, f.slip_change, f.residual);
+  std::string advice;
+  if (study.status == studies::ContactStudyStatus::kContactNotConverged) {
+    advice = f.approach ? fmt::format("; try more --max-iterations{}",
+                                      r.study.uses_newton() ? " or --load-steps" : "")
+                        : "; try more --max-iterations, a finer --resolution, --load-steps or "
+                          "a smaller force";
   }
-  if (f.approach) {
-    return fmt::format(
-        "softgrasp: contact: solver did not converge at approach {:g} m: status {}, {} "
-        "iterations, residual {:.3g}; try more --max-iterations{}\n",
-        *f.approach, fem::to_string(f.solve_status), f.iterations, f.residual,
-        r.study.uses_newton() ? " or --load-steps" : "");
-  }
-  return fmt::format(
-      "softgrasp: contact: solver did not converge at F = {:g} N: status {}, {} iterations, "
-      "residual {:.3g}; try more --max-iterations, a finer --resolution, --load-steps or a "
-      "smaller force\n",
-      f.force, fem::to_string(f.solve_status), f.iterations, f.residual);
+  return "softgrasp: contact: " + f.message + advice + "\n";
 }
 
 void add_text_option(CLI::App* cmd, const char* name, std::string& target, const char* help) {

@@ -115,9 +115,7 @@ std::string csv_opt(const std::optional<double>& v) {
 
 // The sweep forces, the paper's Table I and the trends are softgrasp_studies'
 // (studies/paper_reproduction.hpp); the command formats them.
-bool in_sweep(const PaperExperimentResult& r, double force) {
-  return studies::is_sweep_force(r, force);
-}
+using studies::is_sweep_force;
 
 json quality_json(const GraspQualityValues& q) {
   return {{"epsilon_l1", opt(q.epsilon_l1)},
@@ -142,7 +140,7 @@ PlotSeries series(const LocationResult& loc, const PaperExperimentResult& r, std
   s.label = std::move(label);
   for (std::size_t k = 0; k < loc.points.size(); ++k) {
     const auto& p = loc.points[k];
-    if (!in_sweep(r, p.normal_force)) continue;
+    if (!is_sweep_force(r, p.normal_force)) continue;
     const std::optional<double> v = get(k);
     if (!v) continue;
     s.x.push_back(p.normal_force);
@@ -303,7 +301,7 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
                         {"seconds", p.solve_seconds},
                         {"contact_nodes", p.contact_nodes},
                         {"boundary_vertices", p.boundary_vertices}});
-      if (!in_sweep(r, p.normal_force)) continue;
+      if (!is_sweep_force(r, p.normal_force)) continue;
       f["forces"].push_back(p.normal_force);
       f["max_torque"].push_back(ok ? json(p.max_torque) : json(nullptr));
       f["e_z"].push_back(ok ? json(p.e_z) : json(nullptr));
@@ -347,7 +345,7 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
     };
     for (std::size_t k = 0; k < flat->points.size(); ++k) {
       const auto& p = flat->points[k];
-      if (!in_sweep(r, p.normal_force)) continue;
+      if (!is_sweep_force(r, p.normal_force)) continue;
       const auto& q = flat->qualities[k];
       forces.push_back(p.normal_force);
       add(fa, q.finite_area);

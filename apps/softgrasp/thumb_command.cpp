@@ -1,14 +1,10 @@
 #include "thumb_command.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <limits>
 #include <optional>
 #include <ostream>
-#include <set>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -362,11 +358,15 @@ int run_thumb(const ThumbArgs& a, std::ostream& out, std::ostream& err) {
   const ThumbExperiment e = [&] {
     try {
       return run_thumb_experiment(options, data ? &*data : nullptr, a.quiet ? nullptr : &err);
-    } catch (const InvalidInput& x) {
-      // the study names its field (skin.thickness), the command its option
-      const std::string what = x.what();
-      const std::string field = "skin.thickness: ";
-      if (what.rfind(field, 0) == 0) reject("--skin-thickness", what.substr(field.size()));
+    } catch (const studies::StudyInputError& x) {
+      // the study names its field, the command its option
+      static const std::pair<const char*, const char*> kOptions[] = {
+          {"level", "--level"},         {"forces", "--forces"},
+          {"youngs_modulus", "--modulus"}, {"poissons_ratio", "--nu"},
+          {"skin.material", "--skin-modulus"}, {"skin.thickness", "--skin-thickness"}};
+      for (const auto& [field, option] : kOptions) {
+        if (x.field() == field) reject(option, x.detail());
+      }
       throw;
     }
   }();

@@ -21,7 +21,6 @@ namespace softgrasp::cli {
 
 // The data file is softgrasp_io's (io/human_fingerpad_file.hpp), the experiment
 // softgrasp_studies' (studies/thumb_study.hpp); the command parses, calls and prints.
-using io::HumanDataPoint;
 using io::HumanFingerpadData;
 using io::read_human_fingerpad;
 using studies::run_thumb_experiment;

@@ -206,8 +206,9 @@ void bind_contact_results(py::module_& m) {
             progress(p);
           };
         }
+        const ContactStudyRequest own = request;  // another thread may change the Python object
         py::gil_scoped_release release;
-        return run_contact_study(request, callback);
+        return run_contact_study(own, callback);
       },
       py::arg("request"), py::arg("progress") = py::none(),
       (std::string(d::run_contact_study) +

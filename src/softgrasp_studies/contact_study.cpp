@@ -8,6 +8,7 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/contact/hertz.hpp"
@@ -88,11 +89,6 @@ fem::TetMesh mesh_surface_files(const ContactStudyRequest& r) {
   }
 }
 
-// The Hertz radius of the finger (radius R1) against the request's rigid body.
-double body_radius(double finger_radius, const RigidBodySpec& b) {
-  return two_body_radius(finger_radius, b.shape, b.radius);
-}
-
 FingerModel make_finger(const ContactStudyRequest& r) {
   const FingerSpec& f = r.finger;
   // the force the mesh is graded for: the largest one, or Hertz's at a prescribed approach
@@ -102,10 +98,10 @@ FingerModel make_finger(const ContactStudyRequest& r) {
     case FingerKind::kSphere: {
       fem::SphereFingertipOptions o;
       o.radius = f.radius;
+      const double grading_radius =
+          two_body_radius(f.radius, r.rigid_body.shape, r.rigid_body.radius);
       const double f_grade =
-          r.approach ? hertz_force_at_approach(body_radius(f.radius, r.rigid_body), r.material,
-                                               *r.approach)
-                     : f_max;
+          r.approach ? hertz_force_at_approach(grading_radius, r.material, *r.approach) : f_max;
       const double a =
           std::min(f.radius, fem::hertz_sphere_on_plane(f.radius, r.material.youngs_modulus,
                                                         r.material.poissons_ratio, f_grade)
@@ -124,10 +120,10 @@ FingerModel make_finger(const ContactStudyRequest& r) {
       o.location = f.location;
       o.material = r.material;
       const fem::PadContactSite site = fem::pad_contact_site(o, f.location);
+      const double grading_radius =
+          two_body_radius(site.effective_radius, r.rigid_body.shape, r.rigid_body.radius);
       const double f_grade =
-          r.approach ? hertz_force_at_approach(body_radius(site.effective_radius, r.rigid_body),
-                                               r.material, *r.approach)
-                     : f_max;
+          r.approach ? hertz_force_at_approach(grading_radius, r.material, *r.approach) : f_max;
       o.expected_force = f_grade;
       const double a = fem::hertz_sphere_on_plane(site.effective_radius, r.material.youngs_modulus,
                                                   r.material.poissons_ratio, f_grade)
@@ -401,8 +397,15 @@ void validate(const ContactStudyRequest& r) {
     }
   } else {
     if (r.forces.empty()) reject("forces", "must hold at least one force (N), got none");
-    for (const double force : r.forces) {
-      if (!finite_positive(force)) reject("forces", fmt::format("must be > 0 (N), got {}", force));
+    for (std::size_t i = 0; i < r.forces.size(); ++i) {
+      if (!finite_positive(r.forces[i])) {
+        reject("forces", fmt::format("must be > 0 (N), got {}", r.forces[i]));
+      }
+      // the sweep's fits and the MuJoCo interpolation need distinct forces in order
+      if (i > 0 && !(r.forces[i] > r.forces[i - 1])) {
+        reject("forces", fmt::format("must be strictly increasing (N), got {} after {}",
+                                     r.forces[i], r.forces[i - 1]));
+      }
     }
   }
   if (r.resolution) {
@@ -462,16 +465,23 @@ SweepFits fit_sweep(const std::vector<ContactStudySample>& samples, double mu) {
     fits.reason = "a single force: no power-law fit";
     return fits;
   }
-  if (std::all_of(a.begin(), a.end(), [](double v) { return v > 0.0; })) {
+  const auto positive = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return x > 0.0; });
+  };
+  std::vector<std::string> reasons;
+  if (positive(a)) {
     fits.radius = fit_power_law(f, a);
   } else {
-    fits.reason = "a zero contact radius: no power-law fit";
+    reasons.emplace_back("a zero contact radius: no power-law fit");
   }
   if (!(mu > 0.0)) {
-    fits.reason = "mu = 0: no torque fit";
-  } else if (std::all_of(tau.begin(), tau.end(), [](double v) { return v > 0.0; })) {
+    reasons.emplace_back("mu = 0: no torque fit");
+  } else if (positive(tau)) {
     fits.torque = fit_power_law(f, tau);
+  } else {
+    reasons.emplace_back("a zero max torque: no torque fit");
   }
+  fits.reason = fmt::format("{}", fmt::join(reasons, "; "));
   return fits;
 }
 

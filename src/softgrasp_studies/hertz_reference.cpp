@@ -2,11 +2,27 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "softgrasp/core/error.hpp"
 #include "softgrasp/fem/contact/hertz.hpp"
 
 namespace softgrasp::studies {
+namespace {
+
+void require_positive(double value, const char* field) {
+  if (!(std::isfinite(value) && value > 0.0)) {
+    throw InvalidInput(fmt::format("{}: must be finite and > 0, got {}", field, value));
+  }
+}
+
+}  // namespace
 
 double two_body_radius(double finger_radius, fem::RigidSurfaceShape shape, double body_radius) {
+  require_positive(finger_radius, "two_body_radius: finger_radius (m)");
+  if (shape != fem::RigidSurfaceShape::kPlane) {
+    require_positive(body_radius, "two_body_radius: body_radius (m)");
+  }
   switch (shape) {
     case fem::RigidSurfaceShape::kPlane:
       return finger_radius;
@@ -19,13 +35,20 @@ double two_body_radius(double finger_radius, fem::RigidSurfaceShape shape, doubl
 }
 
 double hertz_force_at_approach(double radius, const fem::ElasticMaterial& m, double delta) {
-  const double e_star = m.youngs_modulus / (1.0 - m.poissons_ratio * m.poissons_ratio);
-  return 4.0 / 3.0 * e_star * std::sqrt(radius) * std::pow(delta, 1.5);
+  require_positive(radius, "hertz_force_at_approach: radius (m)");
+  fem::validate(m, "hertz_force_at_approach: material");
+  require_finite_nonnegative(delta, "hertz_force_at_approach: delta", " (m)");
+  return 4.0 / 3.0 * m.plane_strain_modulus() * std::sqrt(radius) * std::pow(delta, 1.5);
 }
 
 HertzReference compute_hertz_reference(double finger_radius, fem::RigidSurfaceShape shape,
                                        double body_radius, const fem::ElasticMaterial& material,
                                        double mu, double force) {
+  require_finite_nonnegative(mu, "compute_hertz_reference: mu");
+  require_positive(finger_radius, "compute_hertz_reference: finger_radius (m)");
+  if (shape != fem::RigidSurfaceShape::kPlane) {
+    require_positive(body_radius, "compute_hertz_reference: body_radius (m)");
+  }
   HertzReference r;
   if (shape == fem::RigidSurfaceShape::kCylinder) {
     // two-body elliptical Hertz: R along the cylinder's axis = the finger's, across = 1/(1/R1 +

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cstddef>
 
+#include <fmt/format.h>
+
+#include "softgrasp/core/error.hpp"
+
 namespace softgrasp::studies {
 namespace {
 
@@ -26,6 +30,11 @@ std::vector<Table1Row> compute_table1(const grasp::PaperExperimentResult& r) {
   const double table_force = r.options.table_force;
   for (const auto& loc : r.locations) {
     const int k = loc.index_of(table_force);
+    if (k < 0) {
+      throw InvalidInput(fmt::format("compute_table1: location {} has no point at the Table I "
+                                     "force {} N",
+                                     fem::to_string(loc.location), table_force));
+    }
     const auto& p = loc.points[static_cast<std::size_t>(k)];
     Table1Row row;
     row.location = loc.location;

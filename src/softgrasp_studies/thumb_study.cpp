@@ -52,8 +52,41 @@ fem::ContactAreaData thumb_fit_data(const io::HumanFingerpadData& data) {
   return d;
 }
 
+void validate(const ThumbStudyOptions& o) {
+  const auto reject = [](const char* field, const std::string& what) {
+    throw StudyInputError(field, what);
+  };
+  if (o.level < 0 || o.level > 2) {
+    reject("level", fmt::format("must be 0, 1 or 2, got {}", o.level));
+  }
+  if (o.forces.empty()) reject("forces", "must hold at least one force (N), got none");
+  for (const double f : o.forces) {
+    if (!(std::isfinite(f) && f > 0.0)) {
+      reject("forces", fmt::format("must be finite and > 0 (N), got {}", f));
+    }
+  }
+  if (!(std::isfinite(o.youngs_modulus) && o.youngs_modulus > 0.0)) {
+    reject("youngs_modulus", fmt::format("must be finite and > 0 (Pa), got {}", o.youngs_modulus));
+  }
+  if (!(o.poissons_ratio > -1.0 && o.poissons_ratio < 0.5)) {
+    reject("poissons_ratio", fmt::format("must be in (-1, 0.5), got {}", o.poissons_ratio));
+  }
+  if (o.skin) {
+    try {
+      fem::validate(o.skin->material, "skin");
+    } catch (const InvalidInput& e) {  // "skin/youngs_modulus: …" → "skin.material: youngs_…"
+      reject("skin.material", std::string(e.what()).substr(std::string("skin/").size()));
+    }
+    if (!(std::isfinite(o.skin->thickness) && o.skin->thickness > 0.0)) {
+      reject("skin.thickness",
+             fmt::format("must be finite and > 0 (m), got {}", o.skin->thickness));
+    }
+  }
+}
+
 ThumbExperiment run_thumb_experiment(const ThumbStudyOptions& options,
                                      const io::HumanFingerpadData* data, std::ostream* err) {
+  validate(options);
   const auto t0 = std::chrono::steady_clock::now();
   const int level = options.level;
   const std::optional<ThumbSkin>& skin = options.skin;
@@ -71,10 +104,11 @@ ThumbExperiment run_thumb_experiment(const ThumbStudyOptions& options,
                skin ? fmt::format(", {} skin tets", skin_tets) : std::string());
   }
   if (skin && skin_tets == 0) {
-    throw InvalidInput(fmt::format(
-        "skin.thickness: {} m puts no tet of the level-{} thumb in the skin layer (no tet "
-        "centroid that close to the surface); use a larger thickness",
-        skin->thickness, level));
+    throw StudyInputError(
+        "skin.thickness",
+        fmt::format("{} m puts no tet of the level-{} thumb in the skin layer (no tet centroid "
+                    "that close to the surface); use a larger thickness",
+                    skin->thickness, level));
   }
   fem::TissuePressOptions base;
   base.material = {options.youngs_modulus, options.poissons_ratio};
@@ -160,6 +194,12 @@ ThumbCrossSection thumb_cross_section(const ThumbExperiment& e, std::size_t k) {
     throw InvalidInput(fmt::format(
         "thumb cross-section: point {} has no kept solution ({} kept); run with keep_solutions",
         k, e.press.solutions.size()));
+  }
+  if (e.press.points[k].status != fem::SolveStatus::kConverged) {
+    throw InvalidInput(fmt::format("thumb cross-section: point {} (F = {:g} N) did not converge "
+                                   "(status {}): its displacement is no solution",
+                                   k, e.press.points[k].force,
+                                   fem::to_string(e.press.points[k].status)));
   }
   const fem::TetMesh& mesh = e.thumb.mesh;
   const Vec3 n = e.thumb.pad_normal.normalized();

@@ -150,6 +150,48 @@ TEST(HertzReference, TwoBodyRadiusAndApproachForce) {
   EXPECT_NEAR(e.contact_radius, std::sqrt(e.semi_axis_1 * e.semi_axis_2), 1e-18);
 }
 
+// The Hertz helpers refuse what would give NaN or a silently wrong radius.
+TEST(HertzReference, RejectsRadiiMuAndApproachOutOfRange) {
+  const fem::ElasticMaterial m{1e6, 0.3};
+  EXPECT_THROW(two_body_radius(-0.01, fem::RigidSurfaceShape::kPlane, 0.0), InvalidInput);
+  EXPECT_THROW(two_body_radius(0.01, fem::RigidSurfaceShape::kSphere, -0.02), InvalidInput);
+  EXPECT_THROW(two_body_radius(0.01, fem::RigidSurfaceShape::kCylinder, 0.0), InvalidInput);
+  EXPECT_THROW(hertz_force_at_approach(0.01, m, -1e-4), InvalidInput);
+  EXPECT_THROW(hertz_force_at_approach(0.0, m, 1e-4), InvalidInput);
+  EXPECT_THROW(hertz_force_at_approach(0.01, {1e6, 0.5}, 1e-4), InvalidInput);
+  EXPECT_THROW(compute_hertz_reference(0.01, fem::RigidSurfaceShape::kPlane, 0.0, m, -0.5, 1.0),
+               InvalidInput);
+  EXPECT_THROW(
+      compute_hertz_reference(0.01, fem::RigidSurfaceShape::kCylinder, -0.02, m, 0.5, 1.0),
+      InvalidInput);
+  EXPECT_EQ(hertz_force_at_approach(0.01, m, 0.0), 0.0);  // δ = 0: no force (F ∝ δ^{3/2})
+}
+
+// Why a fit is missing: every reason is kept (a zero radius and μ = 0 together, a zero torque).
+TEST(ContactStudy, SweepFitReasonsAreAllKept) {
+  std::vector<ContactStudySample> samples(2);
+  samples[0].force = 1.0;
+  samples[1].force = 2.0;
+  samples[0].result.patch.contact_radius = 0.0;  // no contact at the first force
+  samples[1].result.patch.contact_radius = 1e-3;
+  samples[0].result.patch.max_torque = 0.0;
+  samples[1].result.patch.max_torque = 1e-4;
+  SweepFits f = fit_sweep(samples, 0.0);
+  EXPECT_FALSE(f.radius);
+  EXPECT_FALSE(f.torque);
+  EXPECT_EQ(f.reason, "a zero contact radius: no power-law fit; mu = 0: no torque fit");
+  f = fit_sweep(samples, 1.0);
+  EXPECT_EQ(f.reason, "a zero contact radius: no power-law fit; a zero max torque: no torque fit");
+  samples[0].result.patch.contact_radius = 5e-4;
+  samples[0].result.patch.max_torque = 2.5e-5;
+  f = fit_sweep(samples, 1.0);
+  ASSERT_TRUE(f.radius && f.torque);
+  EXPECT_EQ(f.reason, "");
+  // a = c N^γ through (1, 0.5 mm) and (2, 1 mm): γ = 1; τ: (1, 2.5e-5), (2, 1e-4): exponent 2
+  EXPECT_NEAR(f.radius->exponent, 1.0, 1e-12);
+  EXPECT_NEAR(f.torque->exponent, 2.0, 1e-12);
+}
+
 // Every rejection path of validate names its field, and run_contact_study validates first.
 TEST(ContactStudy, RejectsInvalidRequests) {
   struct Case {
@@ -158,6 +200,11 @@ TEST(ContactStudy, RejectsInvalidRequests) {
   };
   const std::vector<Case> cases = {
       {[](auto& r) { r.finger.radius = -1.0; }, "finger.radius: must be > 0 (m), got -1"},
+      // the fits and the MuJoCo interpolation need distinct forces in order
+      {[](auto& r) { r.forces = {0.05, 0.05}; },
+       "forces: must be strictly increasing (N), got 0.05 after 0.05"},
+      {[](auto& r) { r.forces = {0.05, 0.03}; },
+       "forces: must be strictly increasing (N), got 0.03 after 0.05"},
       {[](auto& r) { r.finger.kind = FingerKind::kMeshFile; },
        "finger.file: must name a mesh file (.msh) or a closed surface (.stl, .obj, .ply), got an "
        "empty name"},

@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include "softgrasp/core/error.hpp"
+
 namespace softgrasp::studies {
 namespace {
 
@@ -107,6 +109,13 @@ TEST(StudiesPaperReproduction, Fig5TrendOverTheFlatSweep) {
   r = result();
   r.locations.erase(r.locations.begin());
   EXPECT_FALSE(compute_fig5_trend(r).has_value());  // no flat location
+}
+
+// A location without a point at the Table I force is refused, not read out of range.
+TEST(StudiesPaperReproduction, Table1WithoutTheTableForceIsRefused) {
+  PaperExperimentResult r = result();
+  r.options.table_force = 4.0;  // no location has a point at 4 N
+  EXPECT_THROW(compute_table1(r), InvalidInput);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/studies/study_input_error.hpp"
 
 namespace softgrasp::studies {
 namespace {
@@ -92,6 +93,41 @@ TEST(StudiesThumb, ASkinWithNoTetIsRejectedNamingTheField) {
     EXPECT_EQ(std::string(e.what()).rfind("skin.thickness: 1e-06 m puts no tet of the level-0", 0),
               0u)
         << e.what();
+  }
+}
+
+// validate runs before any meshing, fit or press and names the field.
+TEST(StudiesThumb, RejectsOptionsBeforeAnyWork) {
+  struct Case {
+    void (*edit)(ThumbStudyOptions&);
+    const char* field;
+    const char* detail;
+  };
+  const Case cases[] = {
+      {[](ThumbStudyOptions& o) { o.level = 3; }, "level", "must be 0, 1 or 2, got 3"},
+      {[](ThumbStudyOptions& o) { o.forces = {}; }, "forces",
+       "must hold at least one force (N), got none"},
+      {[](ThumbStudyOptions& o) { o.forces = {1.0, -1.0}; }, "forces",
+       "must be finite and > 0 (N), got -1"},
+      {[](ThumbStudyOptions& o) { o.youngs_modulus = 0.0; }, "youngs_modulus",
+       "must be finite and > 0 (Pa), got 0"},
+      {[](ThumbStudyOptions& o) { o.poissons_ratio = 0.5; }, "poissons_ratio",
+       "must be in (-1, 0.5), got 0.5"},
+      {[](ThumbStudyOptions& o) { o.skin = ThumbSkin{{1e6, 0.49}, -1e-3}; }, "skin.thickness",
+       "must be finite and > 0 (m), got -0.001"},
+      {[](ThumbStudyOptions& o) { o.skin = ThumbSkin{{-1.0, 0.49}, 1e-3}; }, "skin.material",
+       "youngs_modulus"},
+  };
+  for (const Case& c : cases) {
+    ThumbStudyOptions o;
+    c.edit(o);
+    try {
+      run_thumb_experiment(o);
+      ADD_FAILURE() << "accepted a bad " << c.field;
+    } catch (const StudyInputError& e) {
+      EXPECT_EQ(e.field(), c.field);
+      EXPECT_EQ(e.detail().rfind(c.detail, 0), 0u) << e.what();
+    }
   }
 }
 

@@ -12,11 +12,13 @@ namespace softgrasp::studies {
 /// The Hertz radius R (m) of a finger of radius R1 (m, > 0) against a rigid body: a plane R1; a
 /// ball of radius R2, 1/R = 1/R1 + 1/R2; a cylinder of radius Rc, √(R1 R') with
 /// 1/R' = 1/R1 + 1/Rc (the circular approximation of the elliptical contact).
-/// `body_radius` (m) is unused for a plane.
+/// `body_radius` (m, > 0) is unused for a plane.
+/// @throws InvalidInput for a radius that is not finite and > 0.
 double two_body_radius(double finger_radius, fem::RigidSurfaceShape shape, double body_radius);
 
 /// The force F (N) a prescribed approach δ (m, ≥ 0) gives by Hertz for a sphere of radius R (m)
 /// on a plane: F = (4/3) E* √R δ^{3/2}, E* = E/(1 − ν²).
+/// @throws InvalidInput unless R > 0, δ ≥ 0 (finite) and the material is valid.
 double hertz_force_at_approach(double radius, const fem::ElasticMaterial& material, double delta);
 
 /// The Hertz reference of one sample: circular (a finger of one radius against a plane or ball)
@@ -39,6 +41,8 @@ struct HertzReference {
 
 /// The Hertz reference at normal force F (N, > 0) of a finger of Hertz radius R1 (m) against
 /// the rigid body `shape` of radius `body_radius` (m; unused for a plane), friction μ ≥ 0.
+/// @throws InvalidInput for a radius, μ, material or force out of range (as two_body_radius and
+///   fem::hertz_sphere_on_plane / hertz_elliptical).
 HertzReference compute_hertz_reference(double finger_radius, fem::RigidSurfaceShape shape,
                                        double body_radius, const fem::ElasticMaterial& material,
                                        double mu, double force);

@@ -19,6 +19,7 @@
 #include "softgrasp/fem/tissue/thumb.hpp"
 #include "softgrasp/fem/tissue/tissue_press.hpp"
 #include "softgrasp/io/human_fingerpad_file.hpp"
+#include "softgrasp/studies/study_input_error.hpp"
 
 namespace softgrasp::studies {
 
@@ -38,10 +39,12 @@ struct ThumbSkin {
 /// Inputs of the thumb experiment (SI units); the defaults are `softgrasp thumb`'s.
 struct ThumbStudyOptions {
   int level = 0;  ///< parametric thumb mesh level 0 (coarse) … 2
-  /// Press forces (N), each > 0 and finite.
+  /// Press forces (N), at least one, each > 0 and finite.
   std::vector<double> forces = {0.25, 0.5, 1.0, 2.0, 3.5, 5.0, 7.5, 10.0};
-  double youngs_modulus = 1e5;   ///< tissue E (Pa), > 0 (the fit's start when data is given)
-  double poissons_ratio = 0.49;  ///< tissue ν
+  /// Tissue E (Pa), > 0; with data, the fitted E replaces it (the fit searches its own bracket,
+  /// fem::ModulusFitOptions, from 0.07–0.2 MPa).
+  double youngs_modulus = 1e5;
+  double poissons_ratio = 0.49;  ///< tissue ν in (−1, 0.5)
   fem::ElementKind element = fem::ElementKind::kAuto;
   /// A skin layer over the tissue (unset: one tissue); a fit then fits the subcutaneous
   /// modulus with the skin held.
@@ -64,6 +67,11 @@ struct ThumbExperiment {
   double seconds = 0.0;
 };
 
+/// Checks the options before any meshing or solve.
+/// @throws StudyInputError "<field>: <what>, got <value>" naming "level", "forces",
+///   "youngs_modulus", "poissons_ratio", "skin.material" or "skin.thickness".
+void validate(const ThumbStudyOptions& options);
+
 /// The contact-area points of `data` with forces in [kThumbFitLow, kThumbFitHigh] N, in file
 /// order: what the modulus fit is fitted to.
 fem::ContactAreaData thumb_fit_data(const io::HumanFingerpadData& data);
@@ -72,8 +80,7 @@ fem::ContactAreaData thumb_fit_data(const io::HumanFingerpadData& data);
 /// modulus fit to thumb_fit_data(data) first (no fit, said so in fit_note, when it has no point
 /// in range), then the press at `options.forces`. Progress lines go to `progress` unless null.
 /// Non-convergence is a status per force, never an exception.
-/// @throws InvalidInput as fem::make_parametric_thumb and fem::press_tissue, and
-///   "skin.thickness: T m puts no tet of the level-L thumb in the skin layer ..." for a skin so
+/// @throws StudyInputError as validate, and "skin.thickness: T m puts no tet of the level-L thumb in the skin layer ..." for a skin so
 ///   thin that no tet centroid is in it.
 ThumbExperiment run_thumb_experiment(const ThumbStudyOptions& options,
                                      const io::HumanFingerpadData* data = nullptr,
@@ -98,7 +105,8 @@ struct ThumbCrossSection {
 };
 
 /// The cross-section at press point `k`.
-/// @throws InvalidInput unless k < e.press.solutions.size() (the solutions were kept).
+/// @throws InvalidInput unless k < e.press.solutions.size() (the solutions were kept) and point
+///   k converged.
 ThumbCrossSection thumb_cross_section(const ThumbExperiment& e, std::size_t k);
 
 }  // namespace softgrasp::studies
