@@ -50,7 +50,7 @@ int run_export_scene(const ExportSceneArgs& args, std::ostream& out, std::ostrea
       throw InvalidInput(fmt::format("--sweep: must be in [2, {}], got {}",
                                      grasp::kMaxGripSweepPoints, args.sweep));
     }
-    totals = grasp::grip_sweep_totals(scene.grip.total, args.sweep);
+    totals = grasp::grip_sweep_totals(grasp::grip_total(scene.grip), args.sweep);
   }
   grasp::AnalysisProgress progress = args.quiet ? nullptr : print_progress;
   const grasp::GraspAnalysis a = grasp::analyze_grasp(scene, progress, &err);

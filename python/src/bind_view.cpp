@@ -35,7 +35,7 @@ std::string view_json(const std::string& spec_json, const std::filesystem::path&
                              : spec_json.empty() ? io::read_scene_file(path)
                                                  : io::parse_scene(spec_json, label, base_dir);
   std::vector<double> totals;
-  if (sweep != 0) totals = grasp::grip_sweep_totals(scene.grip.total, sweep);
+  if (sweep != 0) totals = grasp::grip_sweep_totals(grasp::grip_total(scene.grip), sweep);
   const grasp::GraspAnalysis analysis = grasp::analyze_grasp(scene);
   grasp::GripSweep grip_sweep;
   if (!totals.empty()) grip_sweep = grasp::compute_grip_sweep(scene, analysis, totals);

@@ -65,6 +65,21 @@ TEST(GripSweep, TotalsRunEvenlyFromATenthToTwoAndAHalfTimesTheGrip) {
   }
 }
 
+// The sweep's base is the grip the scene applies: Σ per-link forces when given (grip.total, then
+// unused, keeps its default 10 N), else the total.
+TEST(GripSweep, GripTotalIsWhatTheSceneApplies) {
+  GripForce g;
+  EXPECT_EQ(grip_total(g), 10.0);
+  g.total = 7.5;
+  EXPECT_EQ(grip_total(g), 7.5);
+  g.per_link = {{"f0", 30.0}, {"f1", 70.0}};
+  EXPECT_EQ(grip_total(g), 100.0);
+  // its sweep brackets the applied grip: 0.1 … 2.5 × 100 N
+  const std::vector<double> t = grip_sweep_totals(grip_total(g), 3);
+  EXPECT_EQ(t.front(), 10.0);
+  EXPECT_EQ(t.back(), 250.0);
+}
+
 TEST(GripSweep, TotalsRejectCountsAndGripsOutOfRange) {
   EXPECT_THROW(grip_sweep_totals(10.0, 1), InvalidInput);
   EXPECT_THROW(grip_sweep_totals(10.0, kMaxGripSweepPoints + 1), InvalidInput);

@@ -21,6 +21,10 @@ struct GripSweep {
   std::vector<GraspAnalysis> analyses;  ///< one per total, same order
 };
 
+/// The grip total of a scene, the base of its sweep: Σ of the per-link forces when they are
+/// given (grip.total is then unused), else grip.total (N).
+double grip_total(const GripForce& grip);
+
 /// The grip totals of a sweep with `count` points, evenly spaced from 0.1 to 2.5 times `total`:
 /// total · (0.1 + 2.4 k / (count − 1)), k = 0 … count − 1.
 /// @throws InvalidInput unless 2 ≤ count ≤ kMaxGripSweepPoints ("count: ...") and total > 0

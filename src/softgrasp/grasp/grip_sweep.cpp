@@ -23,6 +23,13 @@ std::vector<double> grip_sweep_totals(double total, int count) {
   return totals;
 }
 
+double grip_total(const GripForce& grip) {
+  if (grip.per_link.empty()) return grip.total;
+  double sum = 0.0;
+  for (const auto& [link, f] : grip.per_link) sum += f;
+  return sum;
+}
+
 GripSweep compute_grip_sweep(const Scene& scene, const GraspAnalysis& analysis,
                              const std::vector<double>& totals, AnalysisProgress progress,
                              void* progress_context) {
@@ -30,8 +37,7 @@ GripSweep compute_grip_sweep(const Scene& scene, const GraspAnalysis& analysis,
   s.joints.dof_values = analysis.detection.dof_values;
   s.joints.close_until_contact = false;
   s.compute_volumes = false;
-  double per_link_sum = 0.0;
-  for (const auto& [link, f] : scene.grip.per_link) per_link_sum += f;
+  const double per_link_sum = grip_total(scene.grip);
   GripSweep sweep;
   for (double total : totals) {
     if (!(std::isfinite(total) && total > 0.0)) {
