@@ -34,6 +34,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/src/softgrasp_io/CMakeLists.txt)
 endif()
 # The studies (contact study, thumb experiment, paper reproduction) as library calls, on top of
 # both: what the CLI commands and the Python module compute (src/softgrasp_studies/).
+# The shared data beside the repository (GraspIt! models): the reproduction's default for the
+# GraspIt! pad, and the importer tests' (which skip without it).
+set(SOFTGRASP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "folder holding graspit-models/ (GraspIt! hand and object files)")
 add_subdirectory(src/softgrasp_studies)
 add_subdirectory(apps/softgrasp)
 option(SOFTGRASP_BUILD_PYTHON "Build the Python module (pybind11, /usr/bin/python3)" ON)

@@ -1,8 +1,7 @@
 include(GoogleTest)
 
-# The shared test data (GraspIt! models) beside the repository; tests that need it skip without it.
-set(SOFTGRASP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
-    "folder holding graspit-models/ for the importer tests")
+# The shared test data (GraspIt! models, SOFTGRASP_SHARED_DIR of the top-level CMakeLists)
+# beside the repository; tests that need it skip without it.
 
 # softgrasp_add_test(NAME SOURCES...): one GoogleTest executable per module, discovered by CTest.
 function(softgrasp_add_test name)

@@ -3,7 +3,7 @@ add_library(softgrasp_cli STATIC cli.cpp contact_command.cpp grasp_command.cpp o
             quality_command.cpp reproduce_command.cpp reproduce_svg.cpp staged_files.cpp
             svg_plot.cpp export_scene_command.cpp view_command.cpp
             serve_command.cpp web_bundle.cpp web_bundle_data.cpp
-            thumb_command.cpp reproduce_human.cpp)
+            thumb_command.cpp reproduce_human.cpp reproduce_grid.cpp)
 target_include_directories(softgrasp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # `softgrasp serve`: cpp-httplib (Debian libcpp-httplib-dev, a compiled library found by pkg-config)
 find_package(PkgConfig REQUIRED)
@@ -44,6 +44,10 @@ target_compile_definitions(softgrasp_cli PRIVATE SOFTGRASP_VERSION="${PROJECT_VE
 # the human fingerpad data file the reproduction report reads (reproduce_human.cpp)
 set_source_files_properties(reproduce_human.cpp PROPERTIES COMPILE_DEFINITIONS
   "SOFTGRASP_HUMAN_DATA=\"${PROJECT_SOURCE_DIR}/data/human_fingerpad.json\"")
+# the shared GraspIt! models the reproduction's sensitivity grid reads by default (the DLR link
+# tip); a checkout without them reports the grid without that pad
+set_source_files_properties(reproduce_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SOFTGRASP_SHARED_DIR=\"${SOFTGRASP_SHARED_DIR}\"")
 
 add_executable(softgrasp_app main.cpp)
 set_target_properties(softgrasp_app PROPERTIES OUTPUT_NAME softgrasp

@@ -1,4 +1,5 @@
 #include "reproduce_command.hpp"
+#include "reproduce_grid.hpp"
 #include "reproduce_human.hpp"
 #include "option_parsing.hpp"
 
@@ -27,6 +28,7 @@
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/grasp/paper_experiment.hpp"
 #include "softgrasp/studies/paper_reproduction.hpp"
+#include "softgrasp/studies/paper_grid.hpp"
 #include "svg_plot.hpp"
 #include "view_command.hpp"
 
@@ -38,6 +40,7 @@ using json = nlohmann::json;
 using grasp::GraspQualityValues;
 using grasp::LocationResult;
 using grasp::PaperExperimentResult;
+using softgrasp::GwsType;
 
 constexpr int kExitNotConverged = 3;
 constexpr int kMaxForces = 200;
@@ -182,6 +185,10 @@ CLI::App* add_reproduce_subcommand(CLI::App& app, ReproduceArgs& a) {
                   "pad mesh: elements across the expected contact radius at the largest force")
       ->capture_default_str();
   cmd->add_option("--max-iterations", a.max_iterations, "FEM iteration limit (default 60)");
+  cmd->add_option("--graspit-models", a.graspit_models,
+                  "GraspIt! models folder: the DLR link3.iv tip is the sensitivity grid's second "
+                  "pad (default: the shared folder beside the repository; left out, with a note, "
+                  "when it is not there)");
   cmd->add_flag("--quiet", a.quiet, "no progress lines on stderr");
   return cmd;
 }
@@ -215,6 +222,20 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
     if (f >= o.forces.front() && f <= o.forces.back()) o.picture_forces.push_back(f);
   }
   if (o.picture_forces.empty()) o.picture_forces.push_back(o.table_force);
+  // the grid's GraspIt! pads: a folder the user names must hold the DLR hand and its link
+  const fs::path graspit_models = a.graspit_models.empty()
+                                      ? fs::path(SOFTGRASP_SHARED_DIR) / "graspit-models"
+                                      : fs::path(a.graspit_models);
+  if (!a.graspit_models.empty()) {
+    std::error_code ec;
+    for (const fs::path& f : {studies::dlr_link_tip_file(graspit_models),
+                              studies::dlr_hand_file(graspit_models)}) {
+      if (!fs::is_regular_file(f, ec)) {
+        reject("--graspit-models", fmt::format("\"{}\" has no {}", a.graspit_models,
+                                               fs::relative(f, graspit_models).string()));
+      }
+    }
+  }
   StagedDirectory dir(a.out);
 
   struct Progress {
@@ -264,7 +285,9 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
   j["hand"] = hand;
   bool table_affected = false;
   json table1 = json::array();
-  std::string table1_csv = "location,normal_force,epsilon_l1,volume_l1,epsilon_linf,volume_linf,status\n";
+  std::string table1_csv =
+      "location,normal_force,epsilon_linf,paper_value,epsilon_linf_ratio_to_flat,"
+      "paper_ratio_to_flat,epsilon_l1,epsilon_l1_ratio_to_flat,volume_l1,volume_linf,status\n";
   const std::vector<studies::Table1Row> table1_rows = studies::compute_table1(r);
   for (const studies::Table1Row& row : table1_rows) {
     const auto& q = row.quality;
@@ -275,13 +298,17 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
     e["model"] = "finite_area";
     e["status"] = fem::to_string(row.status);
     e["paper_value"] = row.paper_value;
+    e["space"] = "linf (the paper's: the Minkowski sum, §IV-C/D); l1 beside it";
+    e["epsilon_linf_ratio_to_flat"] = opt(row.epsilon_linf_ratio_to_flat);
     e["epsilon_l1_ratio_to_flat"] = opt(row.epsilon_l1_ratio_to_flat);
     e["paper_ratio_to_flat"] = row.paper_ratio_to_flat;
     table1.push_back(e);
-    table1_csv += fmt::format("{},{:g},{},{},{},{},{}\n", fem::to_string(row.location),
-                              row.normal_force, csv_opt(q.epsilon_l1), csv_opt(q.volume_l1),
-                              csv_opt(q.epsilon_linf), csv_opt(q.volume_linf),
-                              fem::to_string(row.status));
+    table1_csv += fmt::format(
+        "{},{:g},{},{:g},{},{:.10g},{},{},{},{},{}\n", fem::to_string(row.location),
+        row.normal_force, csv_opt(q.epsilon_linf), row.paper_value,
+        csv_opt(row.epsilon_linf_ratio_to_flat), row.paper_ratio_to_flat, csv_opt(q.epsilon_l1),
+        csv_opt(row.epsilon_l1_ratio_to_flat), csv_opt(q.volume_l1), csv_opt(q.volume_linf),
+        fem::to_string(row.status));
   }
   j["table1"] = table1;
 
@@ -370,10 +397,7 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
   }
   j["fig5"] = fig5;
   j["all_converged"] = r.all_converged();
-  const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  j["timing"] = {{"fem_seconds", r.fem_seconds}, {"quality_seconds", r.quality_seconds},
-                 {"total_seconds", total}};
+  j["timing"] = {{"fem_seconds", r.fem_seconds}, {"quality_seconds", r.quality_seconds}};
 
   // --- plots
   LinePlot fig3_plot;
@@ -456,46 +480,64 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
                       loc.cube_pose.translation().z() * 1e3);
   }
   md += "\n";
-  md += fmt::format("## Table I (finite-area contacts, f_n = {:g} N per contact)\n\n", o.table_force);
-  md += "The paper does not state its normalisation, so compare the ratios to the flat grasp.\n\n";
-  md += "| location | ε L1 | ratio to flat | paper | paper ratio | ε L∞ | volume L1 | volume L∞ | FEM status |\n";
-  md += "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& e : table1) {
-    const auto g = [&](const char* key) {
-      return e[key].is_null() ? std::optional<double>() : std::optional<double>(e[key].get<double>());
-    };
-    md += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {} | {} | {} | {} |\n",
-                      e["location"].get<std::string>(), fmt_opt(g("epsilon_l1")),
-                      fmt_opt(g("epsilon_l1_ratio_to_flat"), "{:.3f}"),
-                      e["paper_value"].get<double>(), e["paper_ratio_to_flat"].get<double>(),
-                      fmt_opt(g("epsilon_linf")), fmt_opt(g("volume_l1")),
-                      fmt_opt(g("volume_linf")), e["status"].get<std::string>());
+  md += fmt::format("## Table I (finite-area contacts, f_n = {:g} N per contact)\n\n",
+                    o.table_force);
+  md += "Compared in the paper's own space, **L∞** (§IV-C/D: \"the convex hull of the Minkowski "
+        "sum of all contact wrench spaces\"); L1 and the volumes beside it. The paper does not "
+        "state its normalisation, so compare the ratios to the flat grasp too.\n\n";
+  md += "| location | paper | **ε L∞** | L∞ ratio to flat | paper ratio | ε L1 | L1 ratio to flat "
+        "| volume L1 | volume L∞ | FEM status |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const studies::Table1Row& row : table1_rows) {
+    const auto& q = row.quality;
+    md += fmt::format("| {} | {:.3f} | **{}** | {} | {:.3f} | {} | {} | {} | {} | {} |\n",
+                      fem::to_string(row.location), row.paper_value, fmt_opt(q.epsilon_linf),
+                      fmt_opt(row.epsilon_linf_ratio_to_flat, "{:.3f}"), row.paper_ratio_to_flat,
+                      fmt_opt(q.epsilon_l1), fmt_opt(row.epsilon_l1_ratio_to_flat, "{:.3f}"),
+                      fmt_opt(q.volume_l1), fmt_opt(q.volume_linf), fem::to_string(row.status));
   }
-  for (const auto& e : table1) {
-    if (!e["reason"].is_null()) {
-      md += fmt::format("\n* {}: {}", e["location"].get<std::string>(),
-                        e["reason"].get<std::string>());
+  for (const studies::Table1Row& row : table1_rows) {
+    if (!row.quality.reason.empty()) {
+      md += fmt::format("\n* {}: {}", fem::to_string(row.location), row.quality.reason);
     }
   }
+  md += fmt::format(
+      "\n\nOurs is {} the paper's in L∞: at ρ = {:.4g} mm two opposing contacts are limited by "
+      "torsion about the grasp axis (ε L1 ≈ μ e_z/ρ, ε L∞ ≈ twice that), while the paper's "
+      "values look force-limited. The sensitivity grid below tells which unstated settings do "
+      "and do not reach them.\n",
+      [&] {
+        const auto& f = table1_rows.front().quality.epsilon_linf;
+        if (!f) return std::string("not comparable with");
+        const double x = *f / table1_rows.front().paper_value;
+        return fmt::format("{:.2g} × ({}: {:.4g} vs {:.3f})", x,
+                           fem::to_string(table1_rows.front().location), *f,
+                           table1_rows.front().paper_value);
+      }(),
+      r.torque_scale * 1e3);
   // trends
-  md += "\n\n## Trends\n\n";
-  if (const auto t = studies::compute_table1_trend(table1_rows)) {
-    md += fmt::format("* flat > intermediate > round (L1 epsilon at {:g} N): **{}** "
-                      "({:.4g} / {:.4g} / {:.4g}).\n",
-                      o.table_force, t->decreasing ? "yes" : "no", t->first, t->second,
-                      t->third);
+  md += "\n## Trends\n\n";
+  for (GwsType space : {GwsType::kLinf, GwsType::kL1}) {
+    if (const auto t = studies::compute_table1_trend(table1_rows, space)) {
+      md += fmt::format("* flat > intermediate > round ({} epsilon at {:g} N): **{}** "
+                        "({:.4g} / {:.4g} / {:.4g}).\n",
+                        space == GwsType::kLinf ? "L∞" : "L1", o.table_force,
+                        t->decreasing ? "yes" : "no", t->first, t->second, t->third);
+    }
   }
   if (flat != nullptr) {
-    if (const auto t = studies::compute_fig5_trend(r)) {
+    for (GwsType space : {GwsType::kLinf, GwsType::kL1}) {
+      const auto t = studies::compute_fig5_trend(r, space);
+      if (!t) continue;
       const auto& curve = t->curve;
       md += fmt::format(
-          "* Fig. 5, flat, finite area L1: ε rises from {:.4g} at {:g} N to {:.4g} at {:g} N "
+          "* Fig. 5, flat, finite area {}: ε rises from {:.4g} at {:g} N to {:.4g} at {:g} N "
           "(**{}**); gain {:.4g} over {:g}–{:g} N vs {:.4g} over {:g}–{:g} N (levelling off: "
           "**{}**).\n",
-          curve.front().second, curve.front().first, curve.back().second, curve.back().first,
-          t->rising ? "rising" : "not rising", t->first_half_gain, curve.front().first,
-          curve[t->mid].first, t->second_half_gain, curve[t->mid].first, curve.back().first,
-          t->levelling_off ? "yes" : "no");
+          space == GwsType::kLinf ? "L∞" : "L1", curve.front().second, curve.front().first,
+          curve.back().second, curve.back().first, t->rising ? "rising" : "not rising",
+          t->first_half_gain, curve.front().first, curve[t->mid].first, t->second_half_gain,
+          curve[t->mid].first, curve.back().first, t->levelling_off ? "yes" : "no");
     }
     md += "* Rigid point contacts (PCWF): the same quality at every force (ε = 0: two opposing "
           "point contacts cannot resist torsion about the grasp axis, REFERENCES §2).\n";
@@ -537,6 +579,23 @@ int run_reproduce(const ReproduceArgs& a, std::ostream& out, std::ostream& err) 
       j, md, [&dir](const std::string& n, const std::string& t) { dir.write(n, t); },
       a.quiet ? nullptr : &err);
   add_human_pinch_section(j, md, a.quiet ? nullptr : &err);
+  // --- the pre-registered sensitivity grid of Table I (issue 16, reproduce_grid.cpp)
+  if (!a.quiet) {
+    fmt::print(err, "reproduce: sensitivity grid (GraspIt! pads from {}) ...\n",
+               graspit_models.string());
+  }
+  const studies::PaperGrid paper_grid = studies::run_paper_grid(r, graspit_models);
+  const studies::SensitivityGrid& grid = paper_grid.grid;
+  if (!a.quiet) {
+    fmt::print(err, "reproduce: sensitivity grid: {} pads, {} setups x {} locations ({:.1f} s)\n",
+               grid.pads.size(), grid.rows.size(), r.locations.size(),
+               grid.seconds + paper_grid.link_tip_seconds);
+  }
+  add_sensitivity_grid_section(paper_grid, r, j, md);
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  j["timing"]["grid_seconds"] = grid.seconds;
+  j["timing"]["total_seconds"] = total;
   dir.write("report.json", j.dump(2) + "\n");
   dir.write("report.md", md);
   dir.write("table1.csv", table1_csv);

@@ -23,6 +23,9 @@ struct ReproduceArgs {
   std::string material = "linear";
   std::string resolution = "5";
   std::string max_iterations;
+  /// GraspIt! models folder for the grid's second pad (models/robots/DLR/iv/link3.iv); empty:
+  /// the shared folder beside the repository, left out of the grid (said so) when missing there.
+  std::string graspit_models;
   bool quiet = false;
 };
 

@@ -28,19 +28,23 @@ std::string render_patch_svg(const grasp::PatchPicture& picture, double half_ext
   if (!(std::isfinite(half_extent) && half_extent > 0.0)) {
     throw InvalidInput(fmt::format("patch picture: half extent must be > 0, got {}", half_extent));
   }
-  const double width = kMargin + kSize + 130.0;
+  // room right of the plot for the colour bar, its labels and the legend ("□ boundary vertex"
+  // starts 20 px right of the plot and is about 115 px long at 12 px)
+  const double width = kMargin + kSize + 180.0;
   const double height = kMargin + kSize + 50.0;
   const double scale = kSize / (2.0 * half_extent);  // px per m
   const auto px = [&](double u) { return kMargin + kSize / 2.0 + u * scale; };
   const auto py = [&](double v) { return kMargin + kSize / 2.0 - v * scale; };
 
   std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      "<text x=\"{:.1f}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">Contact patch, {} "
-      "location, f_n = {:g} N ({} contact nodes, {} boundary vertices)</text>\n",
-      width, height, width / 2.0, fem::to_string(picture.location),
+      "<text x=\"{2:.1f}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">Contact patch, {3} "
+      "location, f_n = {4:g} N</text>\n"
+      "<text x=\"{2:.1f}\" y=\"40\" text-anchor=\"middle\">{5} contact nodes, {6} boundary "
+      "vertices</text>\n",
+      width, height, kMargin + kSize / 2.0, fem::to_string(picture.location),
       picture.normal_force, picture.nodes.rows(), picture.boundary.rows());
   // frame and ticks (mm)
   svg += fmt::format(

@@ -17,6 +17,48 @@ constexpr double kRight = 24.0;
 constexpr double kTop = 40.0;
 constexpr double kBottom = 60.0;
 constexpr const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+// Dash patterns (SVG stroke-dasharray; "" solid) and marker shapes by series index.
+constexpr const char* kDashes[] = {"", "8 4", "2 3", "10 3 2 3", "5 2 1 2"};
+enum class Marker { kCircle, kSquare, kTriangle, kDiamond, kCross };
+constexpr Marker kMarkers[] = {Marker::kCircle, Marker::kSquare, Marker::kTriangle,
+                               Marker::kDiamond, Marker::kCross};
+
+// One marker centred at (x, y): the circle filled, the others hollow (white inside), so that a
+// marker drawn on top of another leaves the one below visible.
+std::string marker_svg(Marker m, double x, double y, const char* color) {
+  switch (m) {
+    case Marker::kCircle:
+      return fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"{}\"/>", x, y,
+                         color);
+    case Marker::kSquare:
+      return fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"9\" height=\"9\" "
+                         "fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>",
+                         x - 4.5, y - 4.5, color);
+    case Marker::kTriangle:
+      return fmt::format("<path d=\"M{:.2f},{:.2f} l5.5,9.5 h-11 z\" fill=\"none\" "
+                         "stroke=\"{}\" stroke-width=\"1.5\"/>",
+                         x, y - 6.3, color);
+    case Marker::kDiamond:
+      return fmt::format("<path d=\"M{:.2f},{:.2f} l7,7 l-7,7 l-7,-7 z\" fill=\"none\" "
+                         "stroke=\"{}\" stroke-width=\"1.5\"/>",
+                         x, y - 7.0, color);
+    case Marker::kCross:
+      return fmt::format("<path d=\"M{0:.2f},{1:.2f} l8,8 M{2:.2f},{1:.2f} l-8,8\" "
+                         "stroke=\"{3}\" stroke-width=\"1.5\"/>",
+                         x - 4.0, y - 4.0, x + 4.0, color);
+  }
+  return {};
+}
+
+// Whether two series draw the same line: same x values and y within 1e-6 of the y axis span
+// (far below a pixel).
+bool coincide(const PlotSeries& a, const PlotSeries& b, double y_span) {
+  if (a.x != b.x) return false;
+  for (std::size_t i = 0; i < a.y.size(); ++i) {
+    if (std::abs(a.y[i] - b.y[i]) > 1e-6 * y_span) return false;
+  }
+  return true;
+}
 
 std::string xml_escape(const std::string& s) {
   std::string r;
@@ -143,30 +185,53 @@ std::string render_svg(const LinePlot& plot) {
       "{1}</text>\n",
       kTop + plot_h / 2, xml_escape(plot.y_label));
 
-  // series
+  // series: each its own colour, dash pattern and marker shape, so that a series drawn exactly
+  // over another stays visible; the legend also names the series it coincides with
+  const double y_span = ay.hi - ay.lo;
+  std::string legend;
+  std::size_t legend_chars = 0;  // bytes of the longest label (UTF-8: an over-estimate)
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const PlotSeries& s = plot.series[k];
     const char* color = kColors[k % std::size(kColors)];
+    const char* dash = kDashes[k % std::size(kDashes)];
+    const Marker marker = kMarkers[k % std::size(kMarkers)];
     std::string points;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       points += fmt::format("{}{:.2f},{:.2f}", i ? " " : "", px(s.x[i]), py(s.y[i]));
     }
+    const std::string dash_attr =
+        *dash != '\0' ? fmt::format(" stroke-dasharray=\"{}\"", dash) : std::string();
     svg += fmt::format(
         "<g class=\"series\"><title>{}</title>\n"
-        "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\" points=\"{}\"/>\n",
-        xml_escape(s.label), color, points);
+        "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\"{} points=\"{}\"/>\n",
+        xml_escape(s.label), color, dash_attr, points);
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"{}\"/>\n", px(s.x[i]),
-                         py(s.y[i]), color);
+      svg += marker_svg(marker, px(s.x[i]), py(s.y[i]), color);
     }
     svg += "</g>\n";
-    // legend
+    // legend entry, drawn after every series
+    std::string label = s.label;
+    for (std::size_t j = 0; j < k; ++j) {
+      if (coincide(plot.series[j], s, y_span)) {
+        label += fmt::format(" (= {})", plot.series[j].label);
+        break;
+      }
+    }
     const double ly = kTop + 14.0 + 16.0 * static_cast<double>(k);
-    svg += fmt::format(
+    legend += fmt::format(
         "<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{2:.2f}\" y2=\"{1:.2f}\" stroke=\"{3}\" "
-        "stroke-width=\"2\"/><text x=\"{4:.2f}\" y=\"{5:.2f}\">{6}</text>\n",
-        kLeft + 12, ly, kLeft + 32, color, kLeft + 38, ly + 4, xml_escape(s.label));
+        "stroke-width=\"2\"{4}/>{5}<text x=\"{6:.2f}\" y=\"{7:.2f}\">{8}</text>\n",
+        kLeft + 8, ly, kLeft + 36, color, dash_attr, marker_svg(marker, kLeft + 22, ly, color),
+        kLeft + 42, ly + 4, xml_escape(label));
+    legend_chars = std::max(legend_chars, label.size());
   }
+  // the legend on a translucent white box, so that series under it stay visible but do not
+  // cross its text (≈ 0.6 em per character at 12 px)
+  svg += fmt::format(
+      "<g class=\"legend\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
+      "fill=\"white\" fill-opacity=\"0.85\" stroke=\"#cccccc\"/>\n{}</g>\n",
+      kLeft + 4, kTop + 4, std::min(plot_w - 8, 44.0 + 7.2 * static_cast<double>(legend_chars)),
+      16.0 * static_cast<double>(plot.series.size()) + 6.0, legend);
   svg += "</svg>\n";
   return svg;
 }

@@ -25,7 +25,10 @@ struct LinePlot {
 };
 
 /// The SVG document (UTF-8 text). Each series is one <polyline> with one coordinate pair per
-/// point, plus a <circle> per point. @throws InvalidInput on empty or mismatched series.
+/// point and a marker per point, in a colour, dash pattern and marker shape of its own (cycled
+/// by index: circle, square, triangle, diamond, cross), so that coinciding series stay visible;
+/// the legend entry of a series that coincides with an earlier one ends with "(= <its label>)".
+/// @throws InvalidInput on empty or mismatched series.
 std::string render_svg(const LinePlot& plot);
 
 /// Tick step of 1, 2 or 5 × 10^k giving about `target` intervals over [0, span] (span > 0).

@@ -63,7 +63,11 @@ void bind_grasp(py::module_& m) {
       .def_readonly("contact_nodes", &P::contact_nodes, "Nodes in contact.")
       .def_readonly("boundary_vertices", &P::boundary_vertices, "Convex boundary vertices.")
       .def_readonly("pressure_center", &P::pressure_center, d::ExperimentPoint_pressure_center)
-      .def_readonly("boundary", &P::boundary, "Boundary vertices on the face (#B, 3), m.");
+      .def_readonly("boundary", &P::boundary, "Boundary vertices on the face (#B, 3), m.")
+      .def_readonly("pressure_center_b", &P::pressure_center_b,
+                    d::ExperimentPoint_pressure_center_b)
+      .def_readonly("boundary_b", &P::boundary_b,
+                    "Finger B's boundary vertices on the face x = -L/2 (#B, 3), m.");
   using V = GraspQualityValues;
   py::class_<V>(m, "GraspQualityValues", d::GraspQualityValues)
       .def_readonly("epsilon_l1", &V::epsilon_l1, "ε of the L1 space, or None.")

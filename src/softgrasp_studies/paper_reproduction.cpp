@@ -27,6 +27,7 @@ bool is_sweep_force(const grasp::PaperExperimentResult& r, double force) {
 std::vector<Table1Row> compute_table1(const grasp::PaperExperimentResult& r) {
   std::vector<Table1Row> rows;
   std::optional<double> flat_l1;
+  std::optional<double> flat_linf;
   const double table_force = r.options.table_force;
   for (const auto& loc : r.locations) {
     const int k = loc.index_of(table_force);
@@ -43,31 +44,42 @@ std::vector<Table1Row> compute_table1(const grasp::PaperExperimentResult& r) {
     row.quality = loc.qualities[static_cast<std::size_t>(k)].finite_area;
     row.paper_value = paper_table1_value(loc.location);
     row.paper_ratio_to_flat = row.paper_value / kPaperTable1[0];
-    if (loc.location == fem::PadLocation::kFlat) flat_l1 = row.quality.epsilon_l1;
+    if (loc.location == fem::PadLocation::kFlat) {
+      flat_l1 = row.quality.epsilon_l1;
+      flat_linf = row.quality.epsilon_linf;
+    }
     rows.push_back(row);
   }
   for (Table1Row& row : rows) {
     if (flat_l1 && *flat_l1 > 0.0 && row.quality.epsilon_l1) {
       row.epsilon_l1_ratio_to_flat = *row.quality.epsilon_l1 / *flat_l1;
     }
+    if (flat_linf && *flat_linf > 0.0 && row.quality.epsilon_linf) {
+      row.epsilon_linf_ratio_to_flat = *row.quality.epsilon_linf / *flat_linf;
+    }
   }
   return rows;
 }
 
-std::optional<Table1Trend> compute_table1_trend(const std::vector<Table1Row>& rows) {
+std::optional<Table1Trend> compute_table1_trend(const std::vector<Table1Row>& rows,
+                                                GwsType space) {
   if (rows.size() != 3) return std::nullopt;
+  const auto eps = [space](const Table1Row& row) {
+    return space == GwsType::kLinf ? row.quality.epsilon_linf : row.quality.epsilon_l1;
+  };
   for (const Table1Row& row : rows) {
-    if (!row.quality.epsilon_l1) return std::nullopt;
+    if (!eps(row)) return std::nullopt;
   }
   Table1Trend t;
-  t.first = *rows[0].quality.epsilon_l1;
-  t.second = *rows[1].quality.epsilon_l1;
-  t.third = *rows[2].quality.epsilon_l1;
+  t.first = *eps(rows[0]);
+  t.second = *eps(rows[1]);
+  t.third = *eps(rows[2]);
   t.decreasing = t.first > t.second && t.second > t.third;
   return t;
 }
 
-std::optional<Fig5Trend> compute_fig5_trend(const grasp::PaperExperimentResult& r) {
+std::optional<Fig5Trend> compute_fig5_trend(const grasp::PaperExperimentResult& r,
+                                            GwsType space) {
   const grasp::LocationResult* flat = nullptr;
   for (const auto& l : r.locations) {
     if (l.location == fem::PadLocation::kFlat) {
@@ -79,8 +91,9 @@ std::optional<Fig5Trend> compute_fig5_trend(const grasp::PaperExperimentResult& 
   Fig5Trend t;
   for (std::size_t k = 0; k < flat->points.size(); ++k) {
     const auto& q = flat->qualities[k].finite_area;
-    if (is_sweep_force(r, flat->points[k].normal_force) && q.epsilon_l1) {
-      t.curve.emplace_back(flat->points[k].normal_force, *q.epsilon_l1);
+    const std::optional<double>& eps = space == GwsType::kLinf ? q.epsilon_linf : q.epsilon_l1;
+    if (is_sweep_force(r, flat->points[k].normal_force) && eps) {
+      t.curve.emplace_back(flat->points[k].normal_force, *eps);
     }
   }
   if (t.curve.size() < 3) return std::nullopt;

@@ -41,8 +41,12 @@ def main(source_dir, executable):
         report = json.load(open(os.path.join(out, "report.json"), encoding="utf-8"))
         if len(report.get("table1", [])) != 3:
             sys.exit("main_job_test: report.json has no 3-row table1")
-        if "## Table I" not in open(os.path.join(out, "report.md"), encoding="utf-8").read():
-            sys.exit("main_job_test: report.md has no Table I section")
+        md = open(os.path.join(out, "report.md"), encoding="utf-8").read()
+        for section in ("## Table I", "## Sensitivity grid"):
+            if section not in md:
+                sys.exit(f"main_job_test: report.md has no {section} section")
+        if not report.get("sensitivity_grid", {}).get("rows"):
+            sys.exit("main_job_test: report.json has no sensitivity grid")
         if [n for n in os.listdir(os.path.dirname(out)) if ".tmp-" in n]:
             sys.exit("main_job_test: a staging directory was left behind")
     print("main job: report written from a fresh directory")

@@ -15,7 +15,8 @@ namespace {
 using grasp::LocationResult;
 using grasp::PaperExperimentResult;
 
-// A location with points at `forces` (converged) whose finite-area ε L1 is `eps[k]`.
+// A location with points at `forces` (converged) whose finite-area ε L1 is `eps[k]` and ε L∞
+// eps[k] + 0.1 (so that ratios in the two spaces differ).
 LocationResult location(fem::PadLocation where, const std::vector<double>& forces,
                         const std::vector<std::optional<double>>& eps) {
   LocationResult loc;
@@ -28,6 +29,7 @@ LocationResult location(fem::PadLocation where, const std::vector<double>& force
     grasp::QualityPoint q;
     q.normal_force = forces[k];
     q.finite_area.epsilon_l1 = eps[k];
+    if (eps[k]) q.finite_area.epsilon_linf = *eps[k] + 0.1;
     loc.qualities.push_back(q);
   }
   return loc;
@@ -72,11 +74,17 @@ TEST(StudiesPaperReproduction, Table1RatiosToFlat) {
   EXPECT_EQ(*rows[2].epsilon_l1_ratio_to_flat, 0.3 / 0.6);
   EXPECT_EQ(rows[2].paper_value, 0.778);
   EXPECT_EQ(rows[2].paper_ratio_to_flat, 0.778 / 0.893);
+  // the paper's space, L∞, is the default of the trend and has its own ratios
+  EXPECT_EQ(*rows[1].epsilon_linf_ratio_to_flat, (0.45 + 0.1) / (0.6 + 0.1));
   const auto t = compute_table1_trend(rows);
   ASSERT_TRUE(t.has_value());
   EXPECT_TRUE(t->decreasing);
-  EXPECT_EQ(t->first, 0.6);
-  EXPECT_EQ(t->third, 0.3);
+  EXPECT_EQ(t->first, 0.6 + 0.1);
+  EXPECT_EQ(t->third, 0.3 + 0.1);
+  const auto t1 = compute_table1_trend(rows, GwsType::kL1);
+  ASSERT_TRUE(t1.has_value());
+  EXPECT_EQ(t1->first, 0.6);
+  EXPECT_EQ(t1->third, 0.3);
 }
 
 TEST(StudiesPaperReproduction, MissingValuesGiveNoRatioAndNoTrend) {
@@ -84,7 +92,11 @@ TEST(StudiesPaperReproduction, MissingValuesGiveNoRatioAndNoTrend) {
   r.locations[0].qualities[2].finite_area.epsilon_l1.reset();  // flat at 5 N not computed
   const std::vector<Table1Row> rows = compute_table1(r);
   for (const Table1Row& row : rows) EXPECT_FALSE(row.epsilon_l1_ratio_to_flat.has_value());
-  EXPECT_FALSE(compute_table1_trend(rows).has_value());
+  EXPECT_FALSE(compute_table1_trend(rows, GwsType::kL1).has_value());
+  EXPECT_TRUE(rows[1].epsilon_linf_ratio_to_flat.has_value());  // L∞ is still there
+  r.locations[0].qualities[2].finite_area.epsilon_linf.reset();
+  EXPECT_FALSE(compute_table1(r)[1].epsilon_linf_ratio_to_flat.has_value());
+  EXPECT_FALSE(compute_table1_trend(compute_table1(r)).has_value());
   r = result();
   r.locations[0].qualities[2].finite_area.epsilon_l1 = 0.0;  // flat ε = 0: no ratio
   EXPECT_FALSE(compute_table1(r)[1].epsilon_l1_ratio_to_flat.has_value());
@@ -93,7 +105,10 @@ TEST(StudiesPaperReproduction, MissingValuesGiveNoRatioAndNoTrend) {
 }
 
 TEST(StudiesPaperReproduction, Fig5TrendOverTheFlatSweep) {
-  const auto t = compute_fig5_trend(result());
+  const auto tinf = compute_fig5_trend(result());  // the paper's space by default
+  ASSERT_TRUE(tinf.has_value());
+  EXPECT_EQ(tinf->curve.front().second, 0.2 + 0.1);
+  const auto t = compute_fig5_trend(result(), GwsType::kL1);
   ASSERT_TRUE(t.has_value());
   // the 6 N picture force is not on the curve
   ASSERT_EQ(t->curve.size(), 5u);

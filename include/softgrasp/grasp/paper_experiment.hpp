@@ -87,6 +87,10 @@ struct ExperimentPoint {
   /// (#B by 3, m) on the face.
   Vec3 pressure_center = Vec3::Zero();
   PointMatrix boundary;
+  /// Finger B's contact in the object frame, the same patch mapped by B's pose (the face
+  /// x = −L/2).
+  Vec3 pressure_center_b = Vec3::Zero();
+  PointMatrix boundary_b;
 };
 
 /// Quality of one grasp (both fingers) in both spaces; nullopt with a reason when not computed.

@@ -343,13 +343,15 @@ PaperExperimentResult run_paper_experiment(const PaperExperimentOptions& options
         pt.boundary_vertices = static_cast<int>(patch.hull_world.rows());
         pt.pressure_center = map_a.map(patch.pressure_center);
         pt.boundary.resize(patch.hull_world.rows(), 3);
-        PointMatrix boundary_b(patch.hull_world.rows(), 3);
+        pt.boundary_b.resize(patch.hull_world.rows(), 3);
         for (Eigen::Index i = 0; i < patch.hull_world.rows(); ++i) {
           const Vec3 x = patch.hull_world.row(i).transpose();
           pt.boundary.row(i) = map_a.map(x).transpose();
-          boundary_b.row(i) = map_b.map(x).transpose();
+          pt.boundary_b.row(i) = map_b.map(x).transpose();
         }
-        const Vec3 cop_b = map_b.map(patch.pressure_center);
+        pt.pressure_center_b = map_b.map(patch.pressure_center);
+        const Vec3& cop_b = pt.pressure_center_b;
+        const PointMatrix& boundary_b = pt.boundary_b;
         qp.soft_finger = evaluate(
             {Contact::soft_finger(pt.pressure_center, map_a.normal_object, mu, pt.e_z),
              Contact::soft_finger(cop_b, map_b.normal_object, mu, pt.e_z)},

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "testing/tet_edges.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -194,6 +196,45 @@ TEST(FemGmshMesher, ElementSizeAndRemeshing) {
   }
   // the core surface was re-triangulated at h = 1 mm too: more fixed nodes than its 42 vertices
   EXPECT_GT(fine.fixed_nodes().size(), static_cast<std::size_t>(core.vertices.rows()));
+}
+
+// A refinement zone at one pole of the shell: edges there near its fine size, the far pole at
+// the element size; the volume stays in the faceting band.
+TEST(FemGmshMesher, RefinementZoneGradesTheMesh) {
+  const SurfaceTriangles outer = icosphere(kR, 3);
+  const SurfaceTriangles core = icosphere(kCore, 1);
+  GmshMeshOptions o = shell_options();
+  o.remesh_surface = true;
+  o.element_size = 2.5e-3;
+  o.refinement = RefinementZone{Vec3(0.0, 0.0, -kR), 0.6e-3, 1.5e-3, 0.5};
+  const TetMesh m = mesh_with_gmsh(outer, core, o);
+  const Vec3 pole(0.0, 0.0, -kR);
+  const auto near =
+      testing::mean_tet_edge(m, [&](const Vec3& c) { return (c - pole).norm() < 2e-3; });
+  const auto far = testing::mean_tet_edge(m, [&](const Vec3& c) { return c.z() > kR - 3e-3; });
+  ASSERT_GT(near.tets, 20);
+  ASSERT_GT(far.tets, 5);
+  // the field asks for 0.6..0.85 mm near the pole; gmsh's mean tet edge runs up to ≈ 1.4× its
+  // target
+  EXPECT_LT(near.mean, 1.5 * 0.85e-3);
+  EXPECT_GT(far.mean, 2.0 * near.mean);
+  const double ball = 4.0 / 3.0 * std::numbers::pi;
+  EXPECT_GT(m.volume(), ball * (std::pow(inradius(outer), 3) - std::pow(kCore, 3)) * 0.995);
+  EXPECT_LT(m.volume(), ball * (std::pow(kR, 3) - std::pow(inradius(core), 3)) * 1.005);
+  // invalid zones are refused before gmsh runs
+  for (auto bad : {RefinementZone{Vec3(NAN, 0, 0), 1e-3, 1e-3, 0.5},
+                   RefinementZone{Vec3::Zero(), 0.0, 1e-3, 0.5},
+                   RefinementZone{Vec3::Zero(), 3e-3, 1e-3, 0.5},  // finer than element_size
+                   RefinementZone{Vec3::Zero(), 1e-3, -1.0, 0.5},
+                   RefinementZone{Vec3::Zero(), 1e-3, 1e-3, 0.0}}) {
+    o.refinement = bad;
+    try {
+      mesh_with_gmsh(outer, core, o);
+      ADD_FAILURE();
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("refinement"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(FemGmshMesher, FixedPlaneOfABox) {

@@ -37,6 +37,17 @@ struct FixedPlane {
   double tolerance = 1e-9;      ///< m, ≥ 0
 };
 
+/// A graded zone: the target edge length at distance r from `center` is
+/// min(element_size, fine_size + growth · max(0, r − radius)); gmsh's background field (a
+/// MathEval field) in the surface and the volume pass, sizes from the boundary and from
+/// curvature switched off so that the field alone decides.
+struct RefinementZone {
+  Vec3 center = Vec3::Zero();  ///< m, finite
+  double fine_size = 5e-4;     ///< m, > 0 and ≤ element_size
+  double radius = 2e-3;        ///< m, ≥ 0: the zone of constant fine_size
+  double growth = 0.5;         ///< size increase per metre beyond the zone, > 0
+};
+
 /// Options of mesh_with_gmsh.
 struct GmshMeshOptions {
   /// Target tet edge length h (m), > 0: Gmsh's Mesh.MeshSizeMax. With `remesh_surface` false the
@@ -48,6 +59,8 @@ struct GmshMeshOptions {
   bool remesh_surface = false;
   /// The fixed-plane choice (see the file comment); leave empty when a core surface is given.
   std::optional<FixedPlane> fixed_plane;
+  /// A zone meshed finer than element_size (e.g. about a contact site); none by default.
+  std::optional<RefinementZone> refinement;
   /// The gmsh program: empty searches "gmsh" on PATH; a name with a '/' is used as given.
   std::string gmsh_executable;
   int random_seed = 1;             ///< Gmsh's Mesh.RandomSeed
@@ -69,7 +82,9 @@ std::string find_gmsh(const GmshMeshOptions& options = {});
 /// @throws InvalidInput naming the surface and the offending edge / value for: a surface with
 ///   fewer than 4 faces, non-finite vertices, indices out of range, a degenerate face, an edge not
 ///   shared by exactly two faces (an open or non-manifold surface), inconsistent orientation;
-///   both or neither of core and fixed_plane; element_size ≤ 0; a core not inside the outer
+///   both or neither of core and fixed_plane; element_size ≤ 0; a refinement zone with a
+///   non-finite centre, fine_size outside (0, element_size], radius < 0 or growth ≤ 0; a core
+///   not inside the outer
 ///   surface's bounding box; gmsh missing; gmsh failing or timing out ("gmsh failed (exit N): "
 ///   with gmsh's first and last error lines); no fixed node; anything read_gmsh or TetMesh reject.
 TetMesh mesh_with_gmsh(const SurfaceTriangles& outer, const std::optional<SurfaceTriangles>& core,

@@ -231,13 +231,25 @@ int run_program(const std::string& program, const std::vector<std::string>& args
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-// Options shared by every gmsh pass: one thread, fixed seed and algorithms (deterministic).
+// Options shared by every gmsh pass: one thread, fixed seed and algorithms (deterministic),
+// and the refinement zone's background field when there is one.
 std::string common_options(const GmshMeshOptions& o) {
-  return fmt::format(
+  std::string s = fmt::format(
       "General.NumThreads = 1;\nMesh.RandomSeed = {};\nMesh.Algorithm = 6;\n"
       "Mesh.Algorithm3D = 1;\nMesh.MeshSizeMax = {:.17g};\nMesh.Binary = 0;\n"
       "Mesh.MshFileVersion = 4.1;\n",
       o.random_seed, o.element_size);
+  if (o.refinement) {
+    const RefinementZone& z = *o.refinement;
+    s += fmt::format(
+        "Field[1] = MathEval;\nField[1].F = \"min({0:.17g}, {1:.17g} + {2:.17g} * "
+        "max(0, sqrt((x - ({3:.17g}))^2 + (y - ({4:.17g}))^2 + (z - ({5:.17g}))^2) - {6:.17g}))\";\n"
+        "Background Field = 1;\nMesh.MeshSizeExtendFromBoundary = 0;\n"
+        "Mesh.MeshSizeFromPoints = 0;\nMesh.MeshSizeFromCurvature = 0;\n",
+        o.element_size, z.fine_size, z.growth, z.center.x(), z.center.y(), z.center.z(),
+        z.radius);
+  }
+  return s;
 }
 
 std::string quoted(const fs::path& p) {
@@ -331,6 +343,16 @@ TetMesh mesh_with_gmsh(const SurfaceTriangles& outer_input,
   if (!(o.timeout_seconds > 0.0)) {
     throw InvalidInput(
         fmt::format("gmsh mesher: timeout_seconds must be > 0, got {}", o.timeout_seconds));
+  }
+  if (o.refinement) {
+    const RefinementZone& z = *o.refinement;
+    if (!z.center.allFinite() || !(z.fine_size > 0.0 && z.fine_size <= o.element_size) ||
+        !(z.radius >= 0.0 && std::isfinite(z.radius)) || !(z.growth > 0.0 && std::isfinite(z.growth))) {
+      throw InvalidInput(fmt::format(
+          "gmsh mesher: refinement needs a finite centre, fine_size in (0, element_size = {}], "
+          "radius >= 0 and growth > 0, got centre {}, fine_size {}, radius {}, growth {}",
+          o.element_size, point_text(z.center.transpose()), z.fine_size, z.radius, z.growth));
+    }
   }
   if (core_input.has_value() == o.fixed_plane.has_value()) {
     throw InvalidInput(fmt::format(
