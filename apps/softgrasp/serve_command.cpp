@@ -23,6 +23,7 @@
 #include "cli.hpp"
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/grasp/grip_sweep.hpp"
+#include "softgrasp/io/json_fields.hpp"
 #include "softgrasp/io/scene_file.hpp"
 #include "softgrasp/io/view_document.hpp"
 #include "web_bundle.hpp"
@@ -53,21 +54,22 @@ struct BadRequest {
 [[noreturn]] void bad(std::string message) { throw BadRequest{std::move(message)}; }
 
 double finite_number(const json& j, const std::string& field) {
-  if (!j.is_number()) bad(fmt::format("{}: must be a number, got {}", field, j.dump()));
+  if (!j.is_number()) bad(fmt::format("{}: must be a number, got {}", field, io::json_excerpt(j)));
   const double v = j.get<double>();
-  if (!std::isfinite(v)) bad(fmt::format("{}: must be finite, got {}", field, j.dump()));
+  if (!std::isfinite(v)) bad(fmt::format("{}: must be finite, got {}", field, io::json_excerpt(j)));
   return v;
 }
 
 double positive_number(const json& j, const std::string& field) {
   const double v = finite_number(j, field);
-  if (!(v > 0.0)) bad(fmt::format("{}: must be > 0, got {}", field, j.dump()));
+  if (!(v > 0.0)) bad(fmt::format("{}: must be > 0, got {}", field, io::json_excerpt(j)));
   return v;
 }
 
 void only_members(const json& j, std::initializer_list<const char*> allowed,
                   const std::string& field) {
-  if (!j.is_object()) bad(fmt::format("{}: must be a JSON object, got {}", field, j.dump()));
+  if (!j.is_object())
+    bad(fmt::format("{}: must be a JSON object, got {}", field, io::json_excerpt(j)));
   for (const auto& [key, value] : j.items()) {
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
@@ -81,7 +83,7 @@ void only_members(const json& j, std::initializer_list<const char*> allowed,
 
 Vec3 vec3(const json& j, const std::string& field) {
   if (!j.is_array() || j.size() != 3) {
-    bad(fmt::format("{}: must be an array of 3 numbers, got {}", field, j.dump()));
+    bad(fmt::format("{}: must be an array of 3 numbers, got {}", field, io::json_excerpt(j)));
   }
   return {finite_number(j[0], field + "/0"), finite_number(j[1], field + "/1"),
           finite_number(j[2], field + "/2")};
@@ -89,16 +91,14 @@ Vec3 vec3(const json& j, const std::string& field) {
 
 json parse_body(const httplib::Request& req) {
   if (req.body.empty()) return json::object();
+  json j;
   try {
-    json j = json::parse(req.body);
-    if (!j.is_object()) bad(fmt::format("body: must be a JSON object, got {}", j.type_name()));
-    return j;
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-    std::string what = e.what();
-    const auto close = what.find("] ");
-    if (close != std::string::npos) what = what.substr(close + 2);
-    bad("body: malformed JSON: " + what);
+    j = io::parse_json(req.body, "body");  // nesting bounded: no recursion past 100 levels
+  } catch (const InvalidInput& e) {
+    bad(e.what());
   }
+  if (!j.is_object()) bad(fmt::format("body: must be a JSON object, got {}", j.type_name()));
+  return j;
 }
 
 // {"position": [x, y, z], "quaternion": [w, x, y, z]} or {"position", "rpy": [r, p, y] (rad,
@@ -113,7 +113,7 @@ Eigen::Isometry3d parse_pose(const json& j, const std::string& field) {
   if (j.contains("quaternion")) {
     const json& q = j["quaternion"];
     if (!q.is_array() || q.size() != 4) {
-      bad(fmt::format("{}/quaternion: must be [w, x, y, z], got {}", field, q.dump()));
+      bad(fmt::format("{}/quaternion: must be [w, x, y, z], got {}", field, io::json_excerpt(q)));
     }
     Eigen::Quaterniond quat(finite_number(q[0], field + "/quaternion/0"),
                             finite_number(q[1], field + "/quaternion/1"),
@@ -149,7 +149,7 @@ grasp::ModelRequest parse_model(const json& j, const std::string& field) {
       }
     } else {
       bad(fmt::format("{}: must be a model name or {{\"model\", \"e_z\"}}, got {}", field,
-                      j.dump()));
+                      io::json_excerpt(j)));
     }
   } catch (const InvalidInput& e) {
     bad(fmt::format("{}: {}", field, e.what()));
@@ -167,7 +167,8 @@ grasp::Scene evaluate_scene(const grasp::Scene& base, const json& body) {
   }
   if (body.contains("dofs")) {
     const json& dofs = body["dofs"];
-    if (!dofs.is_object()) bad(fmt::format("dofs: must be an object, got {}", dofs.dump()));
+    if (!dofs.is_object())
+      bad(fmt::format("dofs: must be an object, got {}", io::json_excerpt(dofs)));
     for (const auto& [name, value] : dofs.items()) {
       int k = -1;
       try {
@@ -184,7 +185,7 @@ grasp::Scene evaluate_scene(const grasp::Scene& base, const json& body) {
     }
   }
   if (body.contains("close") && !body["close"].is_boolean()) {
-    bad(fmt::format("close: must be true or false, got {}", body["close"].dump()));
+    bad(fmt::format("close: must be true or false, got {}", io::json_excerpt(body["close"])));
   }
   s.joints.close_until_contact = body.value("close", false);
   if (body.contains("object_pose")) s.object_pose = parse_pose(body["object_pose"], "object_pose");
@@ -195,7 +196,7 @@ grasp::Scene evaluate_scene(const grasp::Scene& base, const json& body) {
   if (body.contains("models")) {
     const json& models = body["models"];
     if (!models.is_array() || models.empty()) {
-      bad(fmt::format("models: must be a non-empty array, got {}", models.dump()));
+      bad(fmt::format("models: must be a non-empty array, got {}", io::json_excerpt(models)));
     }
     s.models.clear();
     for (std::size_t i = 0; i < models.size(); ++i) {
@@ -220,7 +221,7 @@ std::vector<double> parse_sweep(const json& body) {
     const json& f = body["forces"];
     if (!f.is_array() || f.empty() || f.size() > static_cast<std::size_t>(kMaxSweepPoints)) {
       bad(fmt::format("forces: must be an array of 1 to {} forces (N), got {}", kMaxSweepPoints,
-                      f.is_array() ? fmt::format("{} values", f.size()) : f.dump()));
+                      f.is_array() ? fmt::format("{} values", f.size()) : io::json_excerpt(f)));
     }
     for (std::size_t i = 0; i < f.size(); ++i) {
       forces.push_back(positive_number(f[i], fmt::format("forces/{}", i)));
@@ -236,7 +237,8 @@ std::vector<double> parse_sweep(const json& body) {
   const json& c = body["count"];
   if (!c.is_number_integer() || c.get<std::int64_t>() < 1 ||
       c.get<std::int64_t>() > kMaxSweepPoints) {
-    bad(fmt::format("count: must be an integer in [1, {}], got {}", kMaxSweepPoints, c.dump()));
+    bad(fmt::format("count: must be an integer in [1, {}], got {}", kMaxSweepPoints,
+                    io::json_excerpt(c)));
   }
   const int n = c.get<int>();
   for (int k = 0; k < n; ++k) {

@@ -7,6 +7,7 @@
 
 #include "bind.hpp"
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/io/json_fields.hpp"
 #include "softgrasp/io/quality_file.hpp"
 #include "softgrasp/io/quality_report.hpp"
 
@@ -57,7 +58,7 @@ std::string quality_json(const std::string& spec_json, const std::string& path,
   py::gil_scoped_release release;
   const Grasp grasp = spec_json.empty()
                           ? io::read_grasp_file(path)
-                          : io::parse_grasp_json(nlohmann::json::parse(spec_json), label);
+                          : io::parse_grasp_json(io::parse_json(spec_json, label), label);
   const GraspQuality q = compute_grasp_quality(grasp, options);
   return io::quality_to_json(q, grasp, options).dump();
 }

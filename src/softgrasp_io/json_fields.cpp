@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <istream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -13,23 +15,59 @@ namespace softgrasp::io {
 
 void JsonPath::fail(const std::string& what) const { throw InvalidInput(str() + ": " + what); }
 
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InvalidInput(fmt::format("{}: cannot open file", path));
+namespace {
+
+struct TooDeep {};
+
+// Parses with a callback that stops at the depth bound (nlohmann's parser itself keeps an
+// explicit stack, so it is the value built from the text that must stay shallow).
+template <class Input>
+nlohmann::json parse_bounded(Input&& input, const std::string& where) {
+  const nlohmann::json::parser_callback_t bound = [](int depth, nlohmann::json::parse_event_t,
+                                                     nlohmann::json&) {
+    if (depth >= kMaxJsonDepth) throw TooDeep{};  // the outermost value is at depth 0
+    return true;
+  };
   try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
+    return nlohmann::json::parse(std::forward<Input>(input), bound);
+  } catch (const TooDeep&) {
+    throw InvalidInput(fmt::format("{}: JSON nested deeper than {} levels", where, kMaxJsonDepth));
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     // Drop nlohmann's "[json.exception.parse_error.101] " prefix.
     std::string what = e.what();
     const auto close = what.find("] ");
     if (close != std::string::npos) what = what.substr(close + 2);
-    throw InvalidInput(fmt::format("{}: malformed JSON: {}", path, what));
+    throw InvalidInput(fmt::format("{}: malformed JSON: {}", where, what));
   }
+}
+
+}  // namespace
+
+nlohmann::json parse_json(std::istream& in, const std::string& where) {
+  return parse_bounded(in, where);
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& where) {
+  return parse_bounded(text, where);
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InvalidInput(fmt::format("{}: cannot open file", path));
+  return parse_json(in, path);
+}
+
+std::string json_excerpt(const nlohmann::json& value, std::size_t max_chars) {
+  std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (text.size() <= max_chars) return text;
+  std::size_t cut = max_chars > 3 ? max_chars - 3 : 0;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut) + "...";
 }
 
 const nlohmann::json& require_member(const nlohmann::json& j, const std::string& key,
                                      const JsonPath& at) {
-  if (!j.is_object()) at.fail(fmt::format("must be an object, got {}", j.dump()));
+  if (!j.is_object()) at.fail(fmt::format("must be an object, got {}", json_excerpt(j)));
   const auto it = j.find(key);
   if (it == j.end()) (at / key).fail("missing required field");
   return *it;
@@ -37,7 +75,7 @@ const nlohmann::json& require_member(const nlohmann::json& j, const std::string&
 
 void reject_unknown_members(const nlohmann::json& j, const std::vector<std::string>& allowed,
                             const JsonPath& at) {
-  if (!j.is_object()) at.fail(fmt::format("must be an object, got {}", j.dump()));
+  if (!j.is_object()) at.fail(fmt::format("must be an object, got {}", json_excerpt(j)));
   for (const auto& [key, value] : j.items()) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       (at / key).fail(fmt::format("unknown field; expected one of: {}", fmt::join(allowed, ", ")));
@@ -46,7 +84,7 @@ void reject_unknown_members(const nlohmann::json& j, const std::vector<std::stri
 }
 
 double read_finite_number(const nlohmann::json& j, const JsonPath& at) {
-  if (!j.is_number()) at.fail(fmt::format("must be a number, got {}", j.dump()));
+  if (!j.is_number()) at.fail(fmt::format("must be a number, got {}", json_excerpt(j)));
   const double v = j.get<double>();
   if (!std::isfinite(v)) at.fail(fmt::format("must be finite, got {}", v));
   return v;
@@ -54,14 +92,14 @@ double read_finite_number(const nlohmann::json& j, const JsonPath& at) {
 
 Vec3 read_vec3(const nlohmann::json& j, const JsonPath& at) {
   if (!j.is_array() || j.size() != 3) {
-    at.fail(fmt::format("must be an array of 3 numbers, got {}", j.dump()));
+    at.fail(fmt::format("must be an array of 3 numbers, got {}", json_excerpt(j)));
   }
   return {read_finite_number(j[0], at / 0), read_finite_number(j[1], at / 1),
           read_finite_number(j[2], at / 2)};
 }
 
 std::string read_string(const nlohmann::json& j, const JsonPath& at) {
-  if (!j.is_string()) at.fail(fmt::format("must be a string, got {}", j.dump()));
+  if (!j.is_string()) at.fail(fmt::format("must be a string, got {}", json_excerpt(j)));
   return j.get<std::string>();
 }
 

@@ -106,7 +106,11 @@ class CliRejects : public ::testing::TestWithParam<Rejection> {};
 
 TEST_P(CliRejects, WithOneLineNamingFieldAndValue) {
   const Rejection& c = GetParam();
-  const std::string file = c.text ? write_temp(std::string(c.name) + ".json", c.text)
+  std::string text = c.text ? c.text : "";
+  if (std::string(c.name) == "deep") {  // {"contacts": [[[…70 000 levels…]]]}
+    text = R"({"contacts": )" + std::string(70000, '[') + std::string(70000, ']') + "}";
+  }
+  const std::string file = c.text ? write_temp(std::string(c.name) + ".json", text)
                                   : std::string("/nonexistent/grasp.json");
   const Outcome r = run_cli({"quality", file});
   EXPECT_EQ(r.status, kExitInvalidInput);
@@ -123,54 +127,82 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Rejection{"missing_file", nullptr, "cannot open file"},
         Rejection{"malformed", R"({"contacts": [)", "malformed JSON: parse error at line 1"},
+        // 70 000 levels crashed the error path (a recursive dump of the value): bounded at parse
+        Rejection{"deep", "(made in the test)", "JSON nested deeper than 100 levels"},
         Rejection{"nan", CONTACT(R"({"position": [NaN, 0, 0]})"), "malformed JSON"},
-        Rejection{"overflow",
-                  CONTACT(R"({"position": [1e999, 0, 0], "normal": [-1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
-                  "malformed JSON"},
+        Rejection{
+            "overflow",
+            CONTACT(
+                R"({"position": [1e999, 0, 0], "normal": [-1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
+            "malformed JSON"},
         Rejection{"missing_contacts", R"({"object": {}})", ":/contacts: missing required field"},
         Rejection{"empty", R"({"contacts": []})", ":/contacts: must contain at least one contact"},
-        Rejection{"missing_mu", CONTACT(R"({"position": [0, 0, 0], "normal": [1, 0, 0], "model": "pcwf"})"),
+        Rejection{"missing_mu",
+                  CONTACT(R"({"position": [0, 0, 0], "normal": [1, 0, 0], "model": "pcwf"})"),
                   ":/contacts/0/mu: missing required field"},
-        Rejection{"negative_mu",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": -1, "model": "pcwf"})"),
-                  ":/contacts/0/mu: must be finite and >= 0, got -1"},
-        Rejection{"zero_normal",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [0, 0, 0], "mu": 0.5, "model": "pcwf"})"),
-                  ":/contacts/0/normal: must be finite and non-zero, got [0, 0, 0]"},
-        Rejection{"negative_ez",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "sfc", "e_z": -0.002})"),
-                  ":/contacts/0/e_z: must be finite and >= 0 (a length in m), got -0.002"},
-        Rejection{"missing_ez",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "sfc"})"),
-                  ":/contacts/0/e_z: missing required field"},
-        Rejection{"unknown_model",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "rigid"})"),
-                  ":/contacts/0/model: unknown contact model \"rigid\""},
-        Rejection{"wrong_type",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": "high", "model": "pcwf"})"),
-                  ":/contacts/0/mu: must be a number, got \"high\""},
-        Rejection{"short_vector",
-                  CONTACT(R"({"position": [0.1, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
-                  ":/contacts/0/position: must be an array of 3 numbers, got [0.1,0]"},
-        Rejection{"unknown_field",
-                  CONTACT(R"({"position": [0.1, 0, 0], "nromal": [1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
-                  ":/contacts/0/nromal: unknown field"},
-        Rejection{"missing_boundary",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "finite_area", "e_z": 0.001})"),
-                  ":/contacts/0/boundary: missing required field"},
-        Rejection{"short_boundary",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "finite_area", "e_z": 0.001, "boundary": [[0.1, 0, 0]]})"),
-                  ":/contacts/0/boundary: a finite-area contact needs at least 3 patch points, got 1"},
-        Rejection{"ez_on_pcwf",
-                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf", "e_z": 0.001})"),
-                  ":/contacts/0/e_z: not used by model \"pcwf\""},
-        Rejection{"bad_torque_scale",
-                  R"({"object": {"torque_scale": -1}, "contacts": [{"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf"}]})",
-                  ":/object/torque_scale: must be > 0 (m), got -1"},
-        Rejection{"contact_at_center",
-                  CONTACT(R"({"position": [0, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
-                  ":/object/torque_scale: every contact is at the center"}),
-    [](const ::testing::TestParamInfo<Rejection>& param_info) { return std::string(param_info.param.name); });
+        Rejection{
+            "negative_mu",
+            CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": -1, "model": "pcwf"})"),
+            ":/contacts/0/mu: must be finite and >= 0, got -1"},
+        Rejection{
+            "zero_normal",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "normal": [0, 0, 0], "mu": 0.5, "model": "pcwf"})"),
+            ":/contacts/0/normal: must be finite and non-zero, got [0, 0, 0]"},
+        Rejection{
+            "negative_ez",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "sfc", "e_z": -0.002})"),
+            ":/contacts/0/e_z: must be finite and >= 0 (a length in m), got -0.002"},
+        Rejection{
+            "missing_ez",
+            CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "sfc"})"),
+            ":/contacts/0/e_z: missing required field"},
+        Rejection{
+            "unknown_model",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "rigid"})"),
+            ":/contacts/0/model: unknown contact model \"rigid\""},
+        Rejection{
+            "wrong_type",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": "high", "model": "pcwf"})"),
+            ":/contacts/0/mu: must be a number, got \"high\""},
+        Rejection{
+            "short_vector",
+            CONTACT(R"({"position": [0.1, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
+            ":/contacts/0/position: must be an array of 3 numbers, got [0.1,0]"},
+        Rejection{
+            "unknown_field",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "nromal": [1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
+            ":/contacts/0/nromal: unknown field"},
+        Rejection{
+            "missing_boundary",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "finite_area", "e_z": 0.001})"),
+            ":/contacts/0/boundary: missing required field"},
+        Rejection{
+            "short_boundary",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "finite_area", "e_z": 0.001, "boundary": [[0.1, 0, 0]]})"),
+            ":/contacts/0/boundary: a finite-area contact needs at least 3 patch points, got 1"},
+        Rejection{
+            "ez_on_pcwf",
+            CONTACT(
+                R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf", "e_z": 0.001})"),
+            ":/contacts/0/e_z: not used by model \"pcwf\""},
+        Rejection{
+            "bad_torque_scale",
+            R"({"object": {"torque_scale": -1}, "contacts": [{"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf"}]})",
+            ":/object/torque_scale: must be > 0 (m), got -1"},
+        Rejection{
+            "contact_at_center",
+            CONTACT(R"({"position": [0, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "model": "pcwf"})"),
+            ":/object/torque_scale: every contact is at the center"}),
+    [](const ::testing::TestParamInfo<Rejection>& param_info) {
+      return std::string(param_info.param.name);
+    });
 
 TEST(CliQuality, RejectsBadOptionsWithOneLine) {
   for (const auto& args : std::vector<std::vector<std::string>>{

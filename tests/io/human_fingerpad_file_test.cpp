@@ -71,7 +71,7 @@ TEST(IoHumanFingerpadFile, ReadsPointsWithTheirSources) {
 }
 
 TEST(IoHumanFingerpadFile, Rejections) {
-  expect_invalid(write("missing.json", "{"), {"not valid JSON"});
+  expect_invalid(write("missing.json", "{"), {"malformed JSON"});
   expect_invalid((fs::temp_directory_path() / "softgrasp_no_such.json").string(), {"cannot open"});
   expect_invalid(write("decreasing.json", file_with(R"({"force": 0.4, "area": 8e-5,
     "source": "s", "where": "T1", "finger": "index", "flat_plate": true, "read": "table"})")),

@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "softgrasp/core/error.hpp"
 #include "softgrasp/io/grasp_report.hpp"
+#include "softgrasp/io/json_fields.hpp"
 #include "softgrasp/io/quality_report.hpp"
 #include "softgrasp/io/scene_file.hpp"
 
@@ -43,6 +45,31 @@ TEST(IoQualityFile, MessagesNameTheLabelAndPointer) {
         << e.what();
   }
   EXPECT_THROW(read_grasp_file("/nonexistent/contacts.json"), InvalidInput);
+}
+
+// The JSON parse bound and the message excerpt (issue 17 item 1).
+TEST(IoJsonFields, NestingIsBoundedAndValuesAreCut) {
+  EXPECT_NO_THROW(
+      parse_json(std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']'), "t"));
+  try {
+    parse_json(std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']'), "t");
+    ADD_FAILURE();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "t: JSON nested deeper than 100 levels");
+  }
+  std::istringstream deep("{\"a\": " + std::string(70000, '[') + std::string(70000, ']') + "}");
+  EXPECT_THROW(parse_json(deep, "stream"), InvalidInput);
+  EXPECT_THROW(parse_json(std::string("{"), "t"), InvalidInput);
+  // excerpts: short values whole, long ones cut to the limit, never inside a UTF-8 character
+  EXPECT_EQ(json_excerpt(nlohmann::json::parse("[1, 2]")), "[1,2]");
+  const std::string cut = json_excerpt(nlohmann::json(std::string(500, 'x')));
+  EXPECT_EQ(cut.size(), 60u);
+  EXPECT_EQ(cut.substr(cut.size() - 3), "...");
+  const std::string umlauts =
+      json_excerpt(nlohmann::json(std::string(100, 'a') + "\u00e4\u00e4"), 102);
+  EXPECT_EQ(umlauts.substr(umlauts.size() - 3), "...");
+  EXPECT_EQ(nlohmann::json::parse("\"" + umlauts.substr(1, umlauts.size() - 4) + "\"").is_string(),
+            true);  // still valid UTF-8
 }
 
 TEST(IoQualityReport, TheDocumentHasTheDocumentedKeys) {

@@ -13,6 +13,7 @@ namespace softgrasp::io {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 const char* kMinimal = R"({
@@ -118,6 +119,14 @@ TEST(SceneFile, MeshObjectRelativeToTheSceneFile) {
 
 TEST(SceneFile, ErrorsNameTheFieldAndValue) {
   EXPECT_THAT(error_of("{"), HasSubstr("s.json: malformed JSON"));
+  // nesting is bounded at parse time (issue 17: 70 000 levels crashed the error path)
+  EXPECT_THAT(error_of(R"({"name": )" + std::string(70000, '[') + std::string(70000, ']') + "}"),
+              HasSubstr("s.json: JSON nested deeper than 100 levels"));
+  // 100 levels are fine for the parser (the field is then refused for its type, cut short)
+  const std::string hundred = std::string(99, '[') + std::string(99, ']');
+  const std::string message = error_of(R"({"softgrasp_scene": )" + hundred + "}");
+  EXPECT_THAT(message, Not(HasSubstr("nested deeper")));
+  EXPECT_LT(message.size(), 200u) << message;
   EXPECT_THAT(error_of(R"({"hand": {"builtin": "dlr_two_finger"}})"),
               HasSubstr("s.json:/softgrasp_scene: missing required field"));
   EXPECT_THAT(error_of(R"({"softgrasp_scene": 2})"), HasSubstr("unsupported version 2"));

@@ -244,9 +244,16 @@ TEST_F(ServeApi, BadRequestsAre4xxAndTheServerKeepsRunning) {
       {"/api/evaluate", R"({"close": 1})", "close: must be true or false"},
       {"/api/evaluate", R"({"dfos": {}})", "unknown field \"dfos\""},
       {"/api/evaluate", R"([1, 2])", "body: must be a JSON object"},
-      {"/api/sweep", R"({"min": 1, "max": 10, "count": 21})", "count: must be an integer in [1, 20]"},
+      {"/api/sweep", R"({"min": 1, "max": 10, "count": 21})",
+       "count: must be an integer in [1, 20]"},
       {"/api/sweep", R"({"forces": [1, 0]})", "forces/1: must be > 0"},
       {"/api/sweep", R"({"min": 1})", "give forces"},
+      // 70 000 levels (200 KB): used to kill the server (a recursive dump on the error path)
+      {"/api/evaluate", "{\"dofs\": " + std::string(70000, '[') + std::string(70000, ']') + "}",
+       "body: JSON nested deeper than 100 levels"},
+      // a long value is cut in the message
+      {"/api/evaluate", "{\"close\": \"" + std::string(100000, 'x') + "\"}",
+       "close: must be true or false, got \"xxx"},
   };
   for (const Case& c : cases) {
     const auto [status, body] = post(c.path, c.body);
@@ -254,6 +261,7 @@ TEST_F(ServeApi, BadRequestsAre4xxAndTheServerKeepsRunning) {
     ASSERT_TRUE(body.contains("error")) << body;
     EXPECT_THAT(body["error"].get<std::string>(), HasSubstr(c.message)) << c.body;
     EXPECT_EQ(body["error"].get<std::string>().find('\n'), std::string::npos);
+    EXPECT_LT(body["error"].get<std::string>().size(), 300u) << c.path;
   }
   json j = get_json("/api/job/99999", 404);
   EXPECT_THAT(j["error"].get<std::string>(), HasSubstr("unknown job \"99999\""));

@@ -4,6 +4,8 @@
 /// Reading validated values out of a JSON document, with errors that name the file and the JSON
 /// pointer of the field: "grasp.json:/contacts/0/mu: must be a number, got \"x\"".
 
+#include <cstddef>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -13,8 +15,23 @@
 
 namespace softgrasp::io {
 
-/// Parses `path` as JSON; throws InvalidInput for a missing file or malformed JSON.
+/// The deepest nesting of arrays and objects any JSON input may have (issue 17): far beyond
+/// every document softgrasp reads (≤ 8 levels), far below where a recursive walk of the value
+/// (printing it, comparing it) would exhaust the stack (70 000 levels crashed `quality`).
+inline constexpr int kMaxJsonDepth = 100;
+
+/// Parses JSON text with the nesting bounded by kMaxJsonDepth. `where` names the input.
+/// @throws InvalidInput "<where>: malformed JSON: <nlohmann's reason>" or "<where>: JSON nested
+///   deeper than 100 levels".
+nlohmann::json parse_json(std::istream& in, const std::string& where);
+nlohmann::json parse_json(const std::string& text, const std::string& where);
+
+/// Parses `path` as JSON (parse_json); throws InvalidInput for a missing file or malformed JSON.
 nlohmann::json read_json_file(const std::string& path);
+
+/// A JSON value as it goes into a message: compact, cut to at most `max_chars` bytes (then
+/// ending in "..." and never inside a UTF-8 sequence), so a one-line error stays one short line.
+std::string json_excerpt(const nlohmann::json& value, std::size_t max_chars = 60);
 
 /// A field location: file name + JSON pointer.
 class JsonPath {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "softgrasp/core/error.hpp"
+#include "softgrasp/io/json_fields.hpp"
 
 namespace softgrasp::io {
 namespace {
@@ -28,7 +29,8 @@ std::string text(const std::string& file, const json& j, const std::string& poin
                  const char* key) {
   const json& v = member(file, j, pointer, key);
   if (!v.is_string() || v.get<std::string>().empty()) {
-    bad(file, pointer + "/" + key, fmt::format("must be a non-empty string, got {}", v.dump()));
+    bad(file, pointer + "/" + key,
+        fmt::format("must be a non-empty string, got {}", json_excerpt(v)));
   }
   return v.get<std::string>();
 }
@@ -37,7 +39,8 @@ double positive(const std::string& file, const json& j, const std::string& point
                 const char* key) {
   const json& v = member(file, j, pointer, key);
   if (!v.is_number() || !(v.get<double>() > 0.0) || !std::isfinite(v.get<double>())) {
-    bad(file, pointer + "/" + key, fmt::format("must be a finite number > 0, got {}", v.dump()));
+    bad(file, pointer + "/" + key,
+        fmt::format("must be a finite number > 0, got {}", json_excerpt(v)));
   }
   return v.get<double>();
 }
@@ -63,7 +66,8 @@ std::vector<HumanDataPoint> read_points(const std::string& file, const json& roo
     q.where = text(file, p, at, "where");
     q.finger = text(file, p, at, "finger");
     const json& flat = member(file, p, at, "flat_plate");
-    if (!flat.is_boolean()) bad(file, at + "/flat_plate", "must be true or false, got " + flat.dump());
+    if (!flat.is_boolean())
+      bad(file, at + "/flat_plate", "must be true or false, got " + json_excerpt(flat));
     q.flat_plate = flat.get<bool>();
     q.read = text(file, p, at, "read");
     if (q.read != "table" && q.read != "text" && q.read.rfind("digitised from figure ", 0) != 0) {
@@ -89,22 +93,18 @@ std::vector<HumanDataPoint> read_points(const std::string& file, const json& roo
 HumanFingerpadData read_human_fingerpad(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InvalidInput(fmt::format("{}: cannot open the file", path));
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InvalidInput(fmt::format("{}: not valid JSON: {}", path, e.what()));
-  }
+  const json root = parse_json(in, path);
   if (text(path, root, "", "format") != "softgrasp-human-fingerpad-1") {
-    bad(path, "/format", fmt::format("must be \"softgrasp-human-fingerpad-1\", got {}",
-                                     root.at("format").dump()));
+    bad(path, "/format",
+        fmt::format("must be \"softgrasp-human-fingerpad-1\", got {}",
+                    json_excerpt(root.at("format"))));
   }
   const json& units = member(path, root, "", "units");
   for (auto [key, unit] : {std::pair{"force", "N"}, std::pair{"area", "m^2"},
                            std::pair{"displacement", "m"}}) {
     if (text(path, units, "/units", key) != unit) {
       bad(path, std::string("/units/") + key,
-          fmt::format("must be \"{}\" (SI), got {}", unit, units.at(key).dump()));
+          fmt::format("must be \"{}\" (SI), got {}", unit, json_excerpt(units.at(key))));
     }
   }
   HumanFingerpadData d;
@@ -114,7 +114,8 @@ HumanFingerpadData read_human_fingerpad(const std::string& path) {
     const std::string at = "/sources/" + key;
     const std::string authors = text(path, s, at, "authors");
     const json& year = member(path, s, at, "year");
-    if (!year.is_number_integer()) bad(path, at + "/year", "must be an integer, got " + year.dump());
+    if (!year.is_number_integer())
+      bad(path, at + "/year", "must be an integer, got " + json_excerpt(year));
     d.sources[key] = fmt::format("{} ({}), {}", authors, year.get<int>(),
                                  text(path, s, at, "journal"));
   }

@@ -23,7 +23,8 @@ auto with_location(const JsonPath& at, F&& f) {
 }
 
 PointMatrix read_points(const nlohmann::json& j, const JsonPath& at) {
-  if (!j.is_array()) at.fail(fmt::format("must be an array of [x, y, z] points, got {}", j.dump()));
+  if (!j.is_array())
+    at.fail(fmt::format("must be an array of [x, y, z] points, got {}", json_excerpt(j)));
   PointMatrix points(static_cast<Eigen::Index>(j.size()), 3);
   for (size_t i = 0; i < j.size(); ++i) {
     points.row(static_cast<Eigen::Index>(i)) = read_vec3(j[i], at / i).transpose();
@@ -81,7 +82,8 @@ Grasp parse_grasp_json(const nlohmann::json& doc, const std::string& file_label)
   }
   const nlohmann::json& list = require_member(doc, "contacts", root);
   const JsonPath at = root / "contacts";
-  if (!list.is_array()) at.fail(fmt::format("must be an array of contacts, got {}", list.dump()));
+  if (!list.is_array())
+    at.fail(fmt::format("must be an array of contacts, got {}", json_excerpt(list)));
   if (list.empty()) at.fail("must contain at least one contact, got an empty list");
   std::vector<Contact> contacts;
   for (size_t i = 0; i < list.size(); ++i) contacts.push_back(read_contact(list[i], at / i));

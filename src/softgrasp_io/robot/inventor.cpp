@@ -6,15 +6,27 @@
 #include <Inventor/SoPrimitiveVertex.h>
 #include <Inventor/actions/SoCallbackAction.h>
 #include <Inventor/errors/SoReadError.h>
+#include <Inventor/nodes/SoFaceSet.h>
+#include <Inventor/nodes/SoGroup.h>
+#include <Inventor/nodes/SoIndexedShape.h>
+#include <Inventor/nodes/SoLineSet.h>
+#include <Inventor/nodes/SoNonIndexedShape.h>
+#include <Inventor/nodes/SoQuadMesh.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoShape.h>
+#include <Inventor/nodes/SoTriangleStripSet.h>
+#include <Inventor/nodes/SoVertexProperty.h>
+#include <Inventor/nodes/SoVertexShape.h>
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "softgrasp/core/error.hpp"
@@ -59,6 +71,141 @@ void on_triangle(void* data, SoCallbackAction* action, const SoPrimitiveVertex* 
   collector->faces.push_back(face);
 }
 
+// Node instances a traversal of the graph may visit (a shared node counts each time it is used):
+// far above any hand or object model, and a bound on DEF/USE graphs that expand exponentially.
+constexpr std::int64_t kMaxNodeInstances = 4'000'000;
+
+std::string node_label(const SoNode* node) {
+  const char* type = node->getTypeId().getName().getString();
+  const char* name = node->getName().getString();
+  return name != nullptr && *name != '\0' ? fmt::format("{} '{}'", type, name) : std::string(type);
+}
+
+// Coin reads a graph that may contain itself (a DEF used inside its own definition) or expand
+// without bound; any action would recurse forever. An iterative depth-first walk over the
+// groups' children finds both before anything is traversed. Returns the reason, or "".
+std::string check_graph(SoNode* root) {
+  std::vector<std::pair<SoNode*, int>> stack = {{root, 0}};  // node, next child
+  std::set<const SoNode*> on_stack = {root};
+  std::int64_t instances = 1;
+  while (!stack.empty()) {
+    auto& [node, next] = stack.back();
+    const bool group = node->isOfType(SoGroup::getClassTypeId());
+    auto* g = group ? static_cast<SoGroup*>(node) : nullptr;
+    if (g == nullptr || next >= g->getNumChildren()) {
+      on_stack.erase(node);
+      stack.pop_back();
+      continue;
+    }
+    SoNode* child = g->getChild(next++);
+    if (on_stack.count(child) != 0) {
+      return fmt::format("the scene graph contains itself: {} is inside its own children",
+                         node_label(child));
+    }
+    if (++instances > kMaxNodeInstances) {
+      return fmt::format(
+          "the scene graph expands to more than {} node instances (shared "
+          "nodes used over and over)",
+          kMaxNodeInstances);
+    }
+    on_stack.insert(child);
+    stack.emplace_back(child, 0);
+  }
+  return {};
+}
+
+struct ShapeCheck {
+  std::string error;  // the first problem found
+};
+
+// Checks each shape's indices and counts against the coordinates (and normals) in scope before
+// Coin generates triangles from them: Coin reads past its arrays on an out-of-range index.
+SoCallbackAction::Response check_shape(void* data, SoCallbackAction* action, const SoNode* node) {
+  auto* check = static_cast<ShapeCheck*>(data);
+  if (!check->error.empty()) return SoCallbackAction::ABORT;
+  std::int64_t coordinates = action->getNumCoordinates();
+  std::int64_t normals = action->getNumNormals();
+  if (node->isOfType(SoVertexShape::getClassTypeId())) {
+    const SoNode* vp = static_cast<const SoVertexShape*>(node)->vertexProperty.getValue();
+    if (vp != nullptr && vp->isOfType(SoVertexProperty::getClassTypeId())) {
+      const auto* p = static_cast<const SoVertexProperty*>(vp);
+      if (p->vertex.getNum() > 0) coordinates = p->vertex.getNum();
+      if (p->normal.getNum() > 0) normals = p->normal.getNum();
+    }
+  }
+  const auto fail = [&](std::string why) {
+    check->error = fmt::format("{}: {}", node_label(node), why);
+    return SoCallbackAction::ABORT;
+  };
+  if (node->isOfType(SoIndexedShape::getClassTypeId())) {
+    const auto* shape = static_cast<const SoIndexedShape*>(node);
+    const auto indices = [&](const SoMFInt32& field, const char* name, std::int64_t count,
+                             const char* what) -> std::string {
+      for (int k = 0; k < field.getNum(); ++k) {
+        const std::int64_t v = field[k];
+        if (v < -1 || v >= count) {
+          return fmt::format("{}[{}] = {} is outside the {} {} in scope", name, k, v, count, what);
+        }
+      }
+      return {};
+    };
+    if (auto why = indices(shape->coordIndex, "coordIndex", coordinates, "points"); !why.empty()) {
+      return fail(why);
+    }
+    if (shape->normalIndex.getNum() > 0) {
+      if (auto why = indices(shape->normalIndex, "normalIndex", normals, "normals"); !why.empty()) {
+        return fail(why);
+      }
+    }
+    if (shape->textureCoordIndex.getNum() > 0) {
+      if (auto why = indices(shape->textureCoordIndex, "textureCoordIndex",
+                             action->getNumTextureCoordinates(), "texture coordinates");
+          !why.empty()) {
+        return fail(why);
+      }
+    }
+    return SoCallbackAction::CONTINUE;
+  }
+  if (node->isOfType(SoNonIndexedShape::getClassTypeId())) {
+    const std::int64_t start = static_cast<const SoNonIndexedShape*>(node)->startIndex.getValue();
+    if (start < 0 || start > coordinates) {
+      return fail(
+          fmt::format("startIndex {} is outside the {} points in scope", start, coordinates));
+    }
+    const SoMFInt32* counts = nullptr;
+    if (node->isOfType(SoFaceSet::getClassTypeId())) {
+      counts = &static_cast<const SoFaceSet*>(node)->numVertices;
+    } else if (node->isOfType(SoTriangleStripSet::getClassTypeId())) {
+      counts = &static_cast<const SoTriangleStripSet*>(node)->numVertices;
+    } else if (node->isOfType(SoLineSet::getClassTypeId())) {
+      counts = &static_cast<const SoLineSet*>(node)->numVertices;
+    }
+    std::int64_t used = 0;
+    if (counts != nullptr) {
+      for (int k = 0; k < counts->getNum(); ++k) {
+        const std::int64_t n = (*counts)[k];
+        if (n == -1 && k == counts->getNum() - 1) break;  // "the rest"
+        if (n < 0) return fail(fmt::format("numVertices[{}] = {} is negative", k, n));
+        used += n;
+      }
+    } else if (node->isOfType(SoQuadMesh::getClassTypeId())) {
+      const auto* q = static_cast<const SoQuadMesh*>(node);
+      const std::int64_t rows = q->verticesPerColumn.getValue();
+      const std::int64_t columns = q->verticesPerRow.getValue();
+      if (rows < 0 || columns < 0) {
+        return fail(
+            fmt::format("verticesPerColumn {} and verticesPerRow {} must be >= 0", rows, columns));
+      }
+      used = rows * columns;
+    }
+    if (start + used > coordinates) {
+      return fail(
+          fmt::format("uses {} points from {} but only {} are in scope", used, start, coordinates));
+    }
+  }
+  return SoCallbackAction::CONTINUE;
+}
+
 }  // namespace
 
 object::TriangleMesh read_inventor_file(const std::filesystem::path& path, double scale,
@@ -93,6 +240,19 @@ object::TriangleMesh read_inventor_file(const std::filesystem::path& path, doubl
                                      read_error.empty() ? "unknown Coin3D error" : read_error));
     }
     root->ref();
+    // validate what Coin returned before any action generates triangles from it
+    std::string problem = check_graph(root);
+    if (problem.empty()) {
+      ShapeCheck check;
+      SoCallbackAction validation;
+      validation.addPreCallback(SoShape::getClassTypeId(), check_shape, &check);
+      validation.apply(root);
+      problem = check.error;
+    }
+    if (!problem.empty()) {
+      root->unref();
+      throw InvalidInput(fmt::format("{} file {}: {}", what, name, problem));
+    }
     SoCallbackAction action;
     action.addTriangleCallback(SoShape::getClassTypeId(), on_triangle, &collector);
     action.apply(root);

@@ -24,19 +24,19 @@ namespace fs = std::filesystem;
 constexpr double kDeg = M_PI / 180.0;
 
 bool read_bool(const json& j, const JsonPath& at) {
-  if (!j.is_boolean()) at.fail(fmt::format("must be true or false, got {}", j.dump()));
+  if (!j.is_boolean()) at.fail(fmt::format("must be true or false, got {}", json_excerpt(j)));
   return j.get<bool>();
 }
 
 int read_int(const json& j, const JsonPath& at) {
-  if (!j.is_number_integer()) at.fail(fmt::format("must be an integer, got {}", j.dump()));
+  if (!j.is_number_integer()) at.fail(fmt::format("must be an integer, got {}", json_excerpt(j)));
   // Range-check before narrowing: get<int>() would silently wrap 4294967299 to 3.
   constexpr auto kMax = std::numeric_limits<int>::max();
   constexpr auto kMin = std::numeric_limits<int>::min();
   const bool in_range = j.is_number_unsigned()
                             ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax)
                             : j.get<std::int64_t>() >= kMin && j.get<std::int64_t>() <= kMax;
-  if (!in_range) at.fail(fmt::format("integer out of range, got {}", j.dump()));
+  if (!in_range) at.fail(fmt::format("integer out of range, got {}", json_excerpt(j)));
   return static_cast<int>(j.get<std::int64_t>());
 }
 
@@ -71,7 +71,8 @@ Eigen::Isometry3d read_pose(const json& j, const JsonPath& at) {
     ++rotations;
     const json& q = j["quaternion"];
     const JsonPath qa = at / "quaternion";
-    if (!q.is_array() || q.size() != 4) qa.fail(fmt::format("must be [w, x, y, z], got {}", q.dump()));
+    if (!q.is_array() || q.size() != 4)
+      qa.fail(fmt::format("must be [w, x, y, z], got {}", json_excerpt(q)));
     Eigen::Quaterniond quat(read_finite_number(q[0], qa / 0), read_finite_number(q[1], qa / 1),
                             read_finite_number(q[2], qa / 2), read_finite_number(q[3], qa / 3));
     if (!(quat.norm() > 1e-12)) qa.fail("must not be zero");
@@ -82,7 +83,7 @@ Eigen::Isometry3d read_pose(const json& j, const JsonPath& at) {
     const json& a = j["axis_angle_deg"];
     const JsonPath aa = at / "axis_angle_deg";
     if (!a.is_array() || a.size() != 4) {
-      aa.fail(fmt::format("must be [ax, ay, az, angle], got {}", a.dump()));
+      aa.fail(fmt::format("must be [ax, ay, az, angle], got {}", json_excerpt(a)));
     }
     const Vec3 axis(read_finite_number(a[0], aa / 0), read_finite_number(a[1], aa / 1),
                     read_finite_number(a[2], aa / 2));
@@ -181,7 +182,7 @@ grasp::ModelRequest read_model(const json& j, const JsonPath& at) {
 // "friction_material"}] attached to (or replacing) the pads of the hand's links.
 hand::Hand attach_soft_pads(const hand::Hand& h, const json& j, const JsonPath& at,
                             const fs::path& base) {
-  if (!j.is_array()) at.fail(fmt::format("must be an array, got {}", j.dump()));
+  if (!j.is_array()) at.fail(fmt::format("must be an array, got {}", json_excerpt(j)));
   std::vector<hand::Link> links = h.links();
   for (std::size_t i = 0; i < j.size(); ++i) {
     const json& e = j[i];
@@ -235,7 +236,8 @@ void read_joints(const json& j, const JsonPath& at, const hand::Hand& h, grasp::
   if (j.contains("values")) {
     const json& v = j["values"];
     const JsonPath va = at / "values";
-    if (!v.is_object()) va.fail(fmt::format("must be an object {{dof name: value}}, got {}", v.dump()));
+    if (!v.is_object())
+      va.fail(fmt::format("must be an object {{dof name: value}}, got {}", json_excerpt(v)));
     for (const auto& [name, value] : v.items()) {
       int k = -1;
       try {
@@ -252,7 +254,8 @@ void read_joints(const json& j, const JsonPath& at, const hand::Hand& h, grasp::
   if (j.contains("close")) {
     const json& c = j["close"];
     const JsonPath ca = at / "close";
-    if (!c.is_object()) ca.fail(fmt::format("must be an object {{dof name: -1|0|1}}, got {}", c.dump()));
+    if (!c.is_object())
+      ca.fail(fmt::format("must be an object {{dof name: -1|0|1}}, got {}", json_excerpt(c)));
     s.close_directions.assign(h.dofs().size(), 0);
     for (const auto& [name, value] : c.items()) {
       int k = -1;
@@ -272,15 +275,7 @@ void read_joints(const json& j, const JsonPath& at, const hand::Hand& h, grasp::
 
 grasp::Scene parse_scene(const std::string& json_text, const std::string& label,
                          const fs::path& base_dir) {
-  json j;
-  try {
-    j = json::parse(json_text);
-  } catch (const json::exception& e) {
-    std::string what = e.what();
-    const auto close = what.find("] ");
-    if (close != std::string::npos) what = what.substr(close + 2);
-    throw InvalidInput(fmt::format("{}: malformed JSON: {}", label, what));
-  }
+  const json j = parse_json(json_text, label);
   const JsonPath root(label);
   reject_unknown_members(j, {"softgrasp_scene", "name", "hand", "hand_pose", "soft_pads", "joints",
                              "object", "object_pose", "friction", "link_material", "grip_force",

@@ -416,13 +416,14 @@ void validate_view_document(const json& doc, const std::string& label) {
   if (!doc.is_object()) at.fail("must be a JSON object (a softgrasp.view document)");
   const json& format = require_member(doc, "format", at);
   if (!format.is_string() || format.get<std::string>() != kViewFormat) {
-    (at / "format").fail(fmt::format("expected \"{}\", got {}", kViewFormat, format.dump()));
+    (at / "format").fail(fmt::format("expected \"{}\", got {}", kViewFormat, json_excerpt(format)));
   }
   const json& version = require_member(doc, "version", at);
   if (!version.is_number_integer() || version.get<std::int64_t>() != kViewVersion) {
-    (at / "version").fail(fmt::format("expected {} (this softgrasp reads softgrasp.view version "
-                                      "{}), got {}",
-                                      kViewVersion, kViewVersion, version.dump()));
+    (at / "version")
+        .fail(fmt::format("expected {} (this softgrasp reads softgrasp.view version "
+                          "{}), got {}",
+                          kViewVersion, kViewVersion, json_excerpt(version)));
   }
   for (const char* key : {"object", "hand"}) {
     if (!require_member(doc, key, at).is_object()) (at / key).fail("must be an object");
