@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -136,6 +138,17 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   return kExitInternal;
 }
 
-int run(int argc, char** argv) { return run(argc, argv, std::cout, std::cerr); }
+int run(int argc, char** argv) {
+  const int status = run(argc, argv, std::cout, std::cerr);
+  // a report that never reached its reader is a failure (e.g. `> /dev/full` exited 0)
+  errno = 0;
+  std::cout.flush();
+  if (!std::cout) {
+    fmt::print(std::cerr, "softgrasp: cannot write to standard output ({})\n",
+               errno != 0 ? std::strerror(errno) : "write error");
+    return status == kExitOk ? kExitInvalidInput : status;
+  }
+  return status;
+}
 
 }  // namespace softgrasp::cli

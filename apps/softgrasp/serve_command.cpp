@@ -249,7 +249,9 @@ std::vector<double> parse_sweep(const json& body) {
 
 void reply(httplib::Response& res, int status, const json& j) {
   res.status = status;
-  res.set_content(j.dump(), "application/json");
+  // invalid UTF-8 quoted from a request (a key, a parse error's "last read") becomes U+FFFD
+  // instead of throwing while the reply is written (that was an HTTP 500)
+  res.set_content(j.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
 }
 
 // The evaluations: one worker thread takes jobs from a queue; a newer job of the same kind

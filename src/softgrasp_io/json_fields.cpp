@@ -3,9 +3,12 @@
 #include <algorithm>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <istream>
+#include <set>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -18,20 +21,37 @@ void JsonPath::fail(const std::string& what) const { throw InvalidInput(str() + 
 namespace {
 
 struct TooDeep {};
+struct DuplicateKey {
+  std::string key;
+};
 
 // Parses with a callback that stops at the depth bound (nlohmann's parser itself keeps an
-// explicit stack, so it is the value built from the text that must stay shallow).
+// explicit stack, so it is the value built from the text that must stay shallow) and at a key
+// repeated within one object (nlohmann would keep the last value silently).
 template <class Input>
 nlohmann::json parse_bounded(Input&& input, const std::string& where) {
-  const nlohmann::json::parser_callback_t bound = [](int depth, nlohmann::json::parse_event_t,
-                                                     nlohmann::json&) {
-    if (depth >= kMaxJsonDepth) throw TooDeep{};  // the outermost value is at depth 0
-    return true;
-  };
+  std::vector<std::set<std::string>> keys;  // one per open object
+  const nlohmann::json::parser_callback_t bound =
+      [&keys](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using Event = nlohmann::json::parse_event_t;
+        if (depth >= kMaxJsonDepth) throw TooDeep{};  // the outermost value is at depth 0
+        if (event == Event::object_start) {
+          keys.emplace_back();
+        } else if (event == Event::object_end) {
+          if (!keys.empty()) keys.pop_back();
+        } else if (event == Event::key && !keys.empty()) {
+          const std::string& key = parsed.get_ref<const std::string&>();
+          if (!keys.back().insert(key).second) throw DuplicateKey{key};
+        }
+        return true;
+      };
   try {
     return nlohmann::json::parse(std::forward<Input>(input), bound);
   } catch (const TooDeep&) {
     throw InvalidInput(fmt::format("{}: JSON nested deeper than {} levels", where, kMaxJsonDepth));
+  } catch (const DuplicateKey& d) {
+    throw InvalidInput(fmt::format("{}: duplicate key {} in one object (a key may appear once)",
+                                   where, json_excerpt(nlohmann::json(d.key))));
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     // Drop nlohmann's "[json.exception.parse_error.101] " prefix.
     std::string what = e.what();
@@ -52,6 +72,10 @@ nlohmann::json parse_json(const std::string& text, const std::string& where) {
 }
 
 nlohmann::json read_json_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InvalidInput(fmt::format("{}: cannot open file (is a directory)", path));
+  }
   std::ifstream in(path);
   if (!in) throw InvalidInput(fmt::format("{}: cannot open file", path));
   return parse_json(in, path);

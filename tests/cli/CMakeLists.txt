@@ -7,6 +7,11 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "softgrasp [
 add_test(NAME cli.example_cube COMMAND softgrasp_app quality --json
          ${PROJECT_SOURCE_DIR}/examples/cube_two_soft_fingers.json)
 set_tests_properties(cli.example_cube PROPERTIES PASS_REGULAR_EXPRESSION "\"epsilon_l1\": 0\\.046")
+# an output that cannot be written (a full disk) is an error, not exit 0 (issue 17 item 5)
+add_test(NAME cli.full_disk
+         COMMAND sh -c "$<TARGET_FILE:softgrasp_app> quality ${PROJECT_SOURCE_DIR}/examples/cube_two_soft_fingers.json 2>&1 >/dev/full; echo exit=$?")
+set_tests_properties(cli.full_disk PROPERTIES PASS_REGULAR_EXPRESSION
+                     "softgrasp: cannot write to standard output \\(No space left on device\\)\nexit=2")
 add_test(NAME cli.bad_mu COMMAND softgrasp_app quality ${PROJECT_SOURCE_DIR}/tests/cli/data/bad_mu.json)
 set_tests_properties(cli.bad_mu PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.contact_not_converged

@@ -96,6 +96,16 @@ TEST(CliQuality, FiniteAreaContact) {
   EXPECT_EQ(j["wrenches_per_contact"], nlohmann::json::array({44, 40}));
 }
 
+// A directory given as the contacts file: one line, exit 2 (it was exit 1, an "internal error"
+// from the stream).
+TEST(CliQuality, DirectoryAsTheInputFileIsRefused) {
+  const std::string dir = ::testing::TempDir();
+  const Outcome r = run_cli({"quality", dir});
+  EXPECT_EQ(r.status, kExitInvalidInput) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_NE(r.err.find("cannot open file (is a directory)"), std::string::npos) << r.err;
+}
+
 struct Rejection {
   const char* name;
   const char* text;     // file contents (nullptr: no file)
@@ -129,6 +139,10 @@ INSTANTIATE_TEST_SUITE_P(
         Rejection{"malformed", R"({"contacts": [)", "malformed JSON: parse error at line 1"},
         // 70 000 levels crashed the error path (a recursive dump of the value): bounded at parse
         Rejection{"deep", "(made in the test)", "JSON nested deeper than 100 levels"},
+        // nlohmann keeps the last of two equal keys silently: refused
+        Rejection{"duplicate_key",
+                  CONTACT(R"({"position": [0.1, 0, 0], "normal": [1, 0, 0], "mu": 0.5, "mu": 0.7, "model": "pcwf"})"),
+                  "duplicate key \"mu\" in one object"},
         Rejection{"nan", CONTACT(R"({"position": [NaN, 0, 0]})"), "malformed JSON"},
         Rejection{
             "overflow",

@@ -60,6 +60,16 @@ TEST(IoJsonFields, NestingIsBoundedAndValuesAreCut) {
   std::istringstream deep("{\"a\": " + std::string(70000, '[') + std::string(70000, ']') + "}");
   EXPECT_THROW(parse_json(deep, "stream"), InvalidInput);
   EXPECT_THROW(parse_json(std::string("{"), "t"), InvalidInput);
+  // a key once per object; the same key in different objects is fine
+  EXPECT_NO_THROW(
+      parse_json(std::string(R"({"a": 1, "b": {"a": 2}, "c": [{"a": 3}, {"a": 4}]})"), "t"));
+  try {
+    parse_json(std::string(R"({"a": 1, "b": [{"x": 1, "x": 2}]})"), "t");
+    ADD_FAILURE();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t: duplicate key \"x\" in one object (a key may appear once)");
+  }
   // excerpts: short values whole, long ones cut to the limit, never inside a UTF-8 character
   EXPECT_EQ(json_excerpt(nlohmann::json::parse("[1, 2]")), "[1,2]");
   const std::string cut = json_excerpt(nlohmann::json(std::string(500, 'x')));

@@ -251,6 +251,8 @@ TEST_F(ServeApi, BadRequestsAre4xxAndTheServerKeepsRunning) {
       // 70 000 levels (200 KB): used to kill the server (a recursive dump on the error path)
       {"/api/evaluate", "{\"dofs\": " + std::string(70000, '[') + std::string(70000, ']') + "}",
        "body: JSON nested deeper than 100 levels"},
+      // invalid UTF-8 in a key: a 400 with the bytes replaced, not a 500
+      {"/api/evaluate", "{\"\xff\xfe\": 1}", "body: malformed JSON"},
       // a long value is cut in the message
       {"/api/evaluate", "{\"close\": \"" + std::string(100000, 'x') + "\"}",
        "close: must be true or false, got \"xxx"},

@@ -1,6 +1,7 @@
 #include "softgrasp/io/human_fingerpad_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <utility>
 
@@ -91,6 +92,10 @@ std::vector<HumanDataPoint> read_points(const std::string& file, const json& roo
 }  // namespace
 
 HumanFingerpadData read_human_fingerpad(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InvalidInput(fmt::format("{}: cannot open the file (is a directory)", path));
+  }
   std::ifstream in(path);
   if (!in) throw InvalidInput(fmt::format("{}: cannot open the file", path));
   const json root = parse_json(in, path);
