@@ -154,6 +154,12 @@ grasp::ModelRequest parse_model(const json& j, const std::string& field) {
   } catch (const InvalidInput& e) {
     bad(fmt::format("{}: {}", field, e.what()));
   }
+  // as the scene file: a soft finger with no e_z would be evaluated with e_z = 0 (issue 17)
+  if (m.model == grasp::ModelChoice::kSoftFinger && !(j.is_object() && j.contains("e_z"))) {
+    bad(fmt::format("{}: sfc needs an e_z (m), e.g. {{\"model\": \"sfc\", \"e_z\": 0.002}}; use "
+                    "sfc_fem for the FEM's e_z",
+                    field));
+  }
   return m;
 }
 

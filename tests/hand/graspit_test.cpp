@@ -207,6 +207,10 @@ TEST(GraspitRobot, ErrorPaths) {
   expect_invalid(write("type.xml", make("Spherical", "palm.xml")),
                  "unknown joint type 'Spherical'");
   expect_invalid(write("link.xml", make("Revolute", "gone.xml")), "gone.xml: no such file");
+  // a DOF index past int: one line, exit 2 (std::stoi threw out_of_range: an internal error)
+  std::string huge = make("Revolute", "palm.xml");
+  huge.replace(huge.find("<theta>d0</theta>"), 17, "<theta>d99999999999</theta>");
+  expect_invalid(write("huge_dof.xml", huge), "DOF index out of range in 'd99999999999'");
   const hand::Hand ok = read_graspit_robot(write("ok.xml", make("Revolute", "palm.xml")));
   EXPECT_EQ(ok.num_dofs(), 1);
   EXPECT_NEAR(ok.dofs()[0].upper, 90 * kDeg, 1e-15);

@@ -236,6 +236,9 @@ TEST_F(ServeApi, BadRequestsAre4xxAndTheServerKeepsRunning) {
       {"/api/evaluate", R"({"dofs": {"f0_base": "x"}})", "dofs/f0_base: must be a number"},
       {"/api/evaluate", R"({"models": ["rigid"]})", "models/0"},
       {"/api/evaluate", R"({"models": [{"model": "sfc", "e_z": -1}]})", "models/0/e_z"},
+      // sfc without its e_z: refused as the scene file and the CLI refuse it (was e_z = 0)
+      {"/api/evaluate", R"({"models": ["sfc"]})", "models/0: sfc needs an e_z"},
+      {"/api/evaluate", R"({"models": [{"model": "sfc"}]})", "models/0: sfc needs an e_z"},
       {"/api/evaluate", R"({"dofs": )", "body: malformed JSON"},
       {"/api/evaluate", R"({"grip_total": 1e999})", "body: malformed JSON"},  // overflows
       {"/api/evaluate", R"({"grip_total": -2})", "grip_total: must be > 0"},

@@ -4,6 +4,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -156,7 +157,11 @@ DhEntry parse_dh_entry(const std::string& text, const std::string& where) {
   while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) ++pos;
   if (pos == 1)
     throw InvalidInput(where + ": expected d<dof>[*ratio][+offset], got '" + text + "'");
-  out.dof = std::stoi(text.substr(1, pos - 1));
+  // from_chars, not stoi: "d99999999999" is bad input (exit 2), not std::out_of_range (exit 1)
+  const auto [end, error] = std::from_chars(text.data() + 1, text.data() + pos, out.dof);
+  if (error != std::errc() || end != text.data() + pos) {
+    throw InvalidInput(where + ": DOF index out of range in '" + text + "'");
+  }
   const std::string rest = text.substr(pos);
   std::size_t plus = std::string::npos;
   for (std::size_t i = 1; i < rest.size(); ++i) {  // a sign after the ratio starts the offset
