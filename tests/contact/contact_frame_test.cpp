@@ -31,6 +31,17 @@ TEST(ContactFrame, CanonicalTangentsOfReferences) {
   EXPECT_NEAR((x.tangent(M_PI / 2) - x.t2()).norm(), 0.0, 1e-15);
 }
 
+// Normals of any finite, non-zero length give the same frame (issue 17 item 4: 1e155 overflowed
+// |n|² and was treated as the zero vector; 1e-170 underflowed and was refused).
+TEST(ContactFrame, ExtremeNormalLengthsGiveTheUnitFrame) {
+  const ContactFrame unit = ContactFrame::from_normal(Vec3(0.6, 0.0, -0.8));
+  for (double length : {1e155, 1e300, 1e-170, 1e-300}) {
+    const ContactFrame f = ContactFrame::from_normal(length * Vec3(0.6, 0.0, -0.8));
+    EXPECT_NEAR((f.normal() - unit.normal()).norm(), 0.0, 1e-15) << length;
+    EXPECT_NEAR((f.t1() - unit.t1()).norm(), 0.0, 1e-15) << length;
+  }
+}
+
 TEST(ContactFrame, RejectsZeroAndNonFiniteNormals) {
   EXPECT_THROW(ContactFrame::from_normal(Vec3::Zero()), InvalidInput);
   EXPECT_THROW(ContactFrame::from_normal(Vec3(std::nan(""), 0, 1)), InvalidInput);
