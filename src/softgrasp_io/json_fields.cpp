@@ -34,7 +34,10 @@ nlohmann::json parse_bounded(Input&& input, const std::string& where) {
   const nlohmann::json::parser_callback_t bound =
       [&keys](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
         using Event = nlohmann::json::parse_event_t;
-        if (depth >= kMaxJsonDepth) throw TooDeep{};  // the outermost value is at depth 0
+        // a container opened at depth d (the outermost at 0) is level d + 1; the values inside
+        // the 100th level are at depth 100 and fine
+        const bool opens = event == Event::object_start || event == Event::array_start;
+        if (opens && depth >= kMaxJsonDepth) throw TooDeep{};
         if (event == Event::object_start) {
           keys.emplace_back();
         } else if (event == Event::object_end) {

@@ -51,6 +51,12 @@ TEST(IoQualityFile, MessagesNameTheLabelAndPointer) {
 TEST(IoJsonFields, NestingIsBoundedAndValuesAreCut) {
   EXPECT_NO_THROW(
       parse_json(std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']'), "t"));
+  // values inside the 100th level are fine; a container there is the 101st level
+  EXPECT_NO_THROW(parse_json(
+      std::string(kMaxJsonDepth, '[') + "1, 2" + std::string(kMaxJsonDepth, ']'), "t"));
+  EXPECT_THROW(parse_json(
+                   std::string(kMaxJsonDepth, '[') + "1, {}" + std::string(kMaxJsonDepth, ']'), "t"),
+               InvalidInput);
   try {
     parse_json(std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']'), "t");
     ADD_FAILURE();
