@@ -494,7 +494,7 @@ void add_routes(httplib::Server& svr, ViewServer& view) {
         res.status == 404 ? fmt::format("no such resource: {} {}", req.method, req.path)
         : res.status == 413 ? fmt::format("body: larger than {} bytes", kMaxBodyBytes)
                             : fmt::format("HTTP {} on {} {}", res.status, req.method, req.path);
-    res.set_content(json{{"error", what}}.dump(), "application/json");
+    reply(res, res.status, {{"error", what}});  // the path may hold invalid UTF-8 (%FF)
   });
   svr.set_exception_handler(
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {

@@ -15,10 +15,16 @@ namespace fs = std::filesystem;
 void check_output_path(const std::string& option, const std::string& path) {
   if (path.empty()) throw InvalidInput(fmt::format("{}: needs a file name, got \"\"", option));
   std::error_code ec;
-  const fs::path p(path);
-  if (fs::is_directory(p, ec)) {
+  if (fs::is_directory(path, ec)) {
     throw InvalidInput(fmt::format("{}: cannot write \"{}\": it is a directory", option, path));
   }
+  check_output_parents(option, path);
+}
+
+void check_output_parents(const std::string& option, const std::string& path) {
+  if (path.empty()) throw InvalidInput(fmt::format("{}: needs a file name, got \"\"", option));
+  std::error_code ec;
+  const fs::path p(path);
   // the nearest existing ancestor must be a directory; the missing ones are created on writing
   for (fs::path a = p.parent_path(); !a.empty(); a = a.parent_path()) {
     if (fs::exists(a, ec)) {
@@ -34,7 +40,7 @@ void check_output_path(const std::string& option, const std::string& path) {
 
 std::vector<std::string> create_parent_directories(const std::string& option,
                                                    const std::string& path) {
-  check_output_path(option, path);
+  check_output_parents(option, path);  // `path` itself may be a directory (reproduce --out)
   std::vector<std::string> missing;  // innermost first
   std::error_code ec;
   for (fs::path a = fs::path(path).parent_path(); !a.empty() && !fs::exists(a, ec);

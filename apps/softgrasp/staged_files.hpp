@@ -15,6 +15,11 @@ namespace softgrasp::cli {
 /// @throws InvalidInput "<option>: cannot write \"<path>\": <why>".
 void check_output_path(const std::string& option, const std::string& path);
 
+/// The part of check_output_path about the parents: not empty, and the nearest existing
+/// ancestor of `path` is a directory (`path` itself may exist as anything).
+/// @throws InvalidInput "<option>: cannot write \"<path>\": <why>".
+void check_output_parents(const std::string& option, const std::string& path);
+
 /// Creates the missing parent directories of `path` and returns them, outermost first (so that
 /// remove_created_directories can take them back after a failure).
 /// @throws InvalidInput "<option>: cannot write \"<path>\": <why>" (a file in the way, no

@@ -104,8 +104,22 @@ PaperGrid run_paper_grid(const grasp::PaperExperimentResult& experiment,
     out.link_tip_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  // the baseline row is the report's own setting: its μ first, then the registered values
+  SensitivityGridOptions grid_options = options;
+  const double mu = experiment.options.friction_coefficient;
+  if (mu > 0.0) {
+    std::vector<double> mus = {mu};
+    for (double m : options.friction_coefficients) {
+      if (m != mu) mus.push_back(m);
+    }
+    grid_options.friction_coefficients = mus;
+  } else {
+    out.not_in_grid.push_back(
+        "a baseline at the report's μ = 0: the built-in pad's e_z = τ_max/(μ f_n) is undefined "
+        "there (0 in its patches), so its soft-finger and finite-area rows have no torsion");
+  }
   out.grid = compute_sensitivity_grid(pads, experiment.torque_scale, experiment.options.cube_edge,
-                                      options);
+                                      grid_options);
   return out;
 }
 

@@ -254,7 +254,9 @@ TEST(CliReproduce, RejectsAnOutputThatIsAFile) {
 }
 
 TEST(CliReproduce, NonConvergedTableSolveExitsThree) {
+  // the output directory exists already (a second `bash scripts/run.sh`): it is written into
   const fs::path dir = fresh_dir("not_converged");
+  fs::create_directories(dir);
   const CliRun r = run_cli({"reproduce", "--out", dir.string(), "--forces", "5:5:1", "--resolution",
                          "1.5", "--max-iterations", "1", "--quiet"});
   EXPECT_EQ(r.status, 3) << r.err;

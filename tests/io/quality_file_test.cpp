@@ -82,8 +82,10 @@ TEST(IoJsonFields, NestingIsBoundedAndValuesAreCut) {
   EXPECT_EQ(cut.size(), 60u);
   EXPECT_EQ(cut.substr(cut.size() - 3), "...");
   const std::string umlauts =
-      json_excerpt(nlohmann::json(std::string(100, 'a') + "\u00e4\u00e4"), 102);
+      json_excerpt(nlohmann::json(std::string(100, 'a') + "\u00e4\u00e4"), 105);
   EXPECT_EQ(umlauts.substr(umlauts.size() - 3), "...");
+  // the cut (105 − 3 = byte 102) fell inside the first ä: backed off to before it
+  EXPECT_EQ(umlauts, "\"" + std::string(100, 'a') + "...");
   EXPECT_EQ(nlohmann::json::parse("\"" + umlauts.substr(1, umlauts.size() - 4) + "\"").is_string(),
             true);  // still valid UTF-8
 }

@@ -211,6 +211,18 @@ TEST(StudiesLinkTip, PaperGridListsWhatIsLeftOut) {
   small.offsets = {0.01};
   const PaperGrid none = run_paper_grid(r, std::nullopt, small);
   EXPECT_EQ(none.grid.pads.size(), 1u);
+  // the baseline is the report's μ: first in the grid's list, the registered values after it
+  EXPECT_EQ(none.grid.options.friction_coefficients, (std::vector<double>{1.0, 2.0}));
+  grasp::PaperExperimentResult r_half = r;
+  r_half.options.friction_coefficient = 0.5;
+  const PaperGrid half = run_paper_grid(r_half, std::nullopt, small);
+  EXPECT_EQ(half.grid.options.friction_coefficients, (std::vector<double>{0.5, 1.0, 2.0}));
+  EXPECT_EQ(half.grid.rows.front().setup.friction_coefficient, 0.5);
+  EXPECT_EQ(half.grid.rows.front().knobs_moved, 0);
+  grasp::PaperExperimentResult r_zero = r;
+  r_zero.options.friction_coefficient = 0.0;
+  const PaperGrid zero = run_paper_grid(r_zero, std::nullopt, small);
+  EXPECT_NE(zero.not_in_grid.back().find("μ = 0"), std::string::npos);
   ASSERT_EQ(none.not_in_grid.size(), 2u);
   EXPECT_NE(none.not_in_grid[0].find("no GraspIt! models folder"), std::string::npos);
   EXPECT_NE(none.not_in_grid[1].find("GraspIt! DLR hand"), std::string::npos);

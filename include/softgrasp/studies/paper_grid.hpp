@@ -37,7 +37,9 @@ struct PaperGrid {
 /// `graspit_models`: the GraspIt! models folder (dlr_link_tip_file, dlr_hand_file below it), or
 /// nullopt to leave the GraspIt! pads out (said so). A missing file, a file without a round tip,
 /// a failed meshing and a hand that does not reach a location are listed in not_in_grid. The
-/// neo-Hookean experiment keeps the GraspIt! pads out (they are solved with the linear pad).
+/// neo-Hookean experiment keeps the GraspIt! pads out (they are solved with the linear pad). The
+/// grid's μ values start with the experiment's (the baseline row is the report's own setting),
+/// then the registered ones.
 PaperGrid run_paper_grid(const grasp::PaperExperimentResult& experiment,
                          const std::optional<std::filesystem::path>& graspit_models,
                          const SensitivityGridOptions& options = {});
